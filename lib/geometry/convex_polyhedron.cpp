@@ -1,0 +1,188 @@
+// ridgedem/geometry/convex_polyhedron.cpp — construction, validation and posing of ConvexPolyhedron.
+#include "geometry/convex_polyhedron.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "core/error.hpp"
+
+namespace ridgedem::geometry {
+
+namespace {
+// Planarity/convexity tolerance relative to the body diameter. 1e-9 is far above double round-off on
+// vertex coordinates (~1e-16 relative) and far below any physical feature of a particle.
+constexpr double kRelTol = 1e-9;
+}  // namespace
+
+ConvexPolyhedron ConvexPolyhedron::from_faces(std::span<const Vec3> vertices,
+                                              const std::vector<std::vector<int>>& faces,
+                                              const std::string& name) {
+  ConvexPolyhedron p;
+  if (vertices.size() < 4)
+    throw GeometryError(name + ": needs at least 4 vertices, got " + std::to_string(vertices.size()));
+  if (vertices.size() > static_cast<std::size_t>(kMaxVertices))
+    throw GeometryError(name + ": " + std::to_string(vertices.size()) + " vertices exceed the capacity of " +
+                        std::to_string(kMaxVertices));
+  if (faces.size() < 4) throw GeometryError(name + ": needs at least 4 faces, got " + std::to_string(faces.size()));
+  if (faces.size() > static_cast<std::size_t>(kMaxFaces))
+    throw GeometryError(name + ": " + std::to_string(faces.size()) + " faces exceed the capacity of " +
+                        std::to_string(kMaxFaces));
+  p.n_vertices_ = static_cast<int>(vertices.size());
+  for (int i = 0; i < p.n_vertices_; ++i) p.vertices_[i] = vertices[i];
+  int k = 0;
+  p.n_faces_ = static_cast<int>(faces.size());
+  for (int f = 0; f < p.n_faces_; ++f) {
+    if (faces[f].size() < 3) throw GeometryError(name + ": face " + std::to_string(f) + " has fewer than 3 vertices");
+    p.face_begin_[f] = static_cast<std::uint16_t>(k);
+    for (int vi : faces[f]) {
+      if (vi < 0 || vi >= p.n_vertices_)
+        throw GeometryError(name + ": face " + std::to_string(f) + " refers to missing vertex " + std::to_string(vi));
+      if (k >= kMaxFaceIndices)
+        throw GeometryError(name + ": face-vertex entries exceed the capacity of " + std::to_string(kMaxFaceIndices));
+      p.face_index_[k++] = static_cast<std::uint8_t>(vi);
+    }
+  }
+  p.face_begin_[p.n_faces_] = static_cast<std::uint16_t>(k);
+  p.recompute_planes();
+
+  // Validation: every vertex on or behind every plane (convexity + outward orientation), every face planar.
+  const double tol = kRelTol * p.diameter();
+  for (int f = 0; f < p.n_faces_; ++f) {
+    for (int i = 0; i < p.n_vertices_; ++i) {
+      if (p.plane_distance(f, p.vertices_[i]) > tol) {
+        std::ostringstream os;
+        os << name << ": not convex or faces not oriented outward (vertex " << i << " lies "
+           << p.plane_distance(f, p.vertices_[i]) << " m outside face " << f << ")";
+        throw GeometryError(os.str());
+      }
+    }
+    for (int j = 0; j < p.face_size(f); ++j) {
+      if (std::abs(p.plane_distance(f, p.vertices_[p.face_vertex(f, j)])) > tol)
+        throw GeometryError(name + ": face " + std::to_string(f) + " is not planar");
+    }
+  }
+  // Closedness: every directed edge appears exactly once and its reverse exactly once.
+  for (int f = 0; f < p.n_faces_; ++f) {
+    for (int j = 0; j < p.face_size(f); ++j) {
+      const int a = p.face_vertex(f, j), b = p.face_vertex(f, (j + 1) % p.face_size(f));
+      int fwd = 0, rev = 0;
+      for (int g = 0; g < p.n_faces_; ++g)
+        for (int m = 0; m < p.face_size(g); ++m) {
+          const int c = p.face_vertex(g, m), d = p.face_vertex(g, (m + 1) % p.face_size(g));
+          fwd += (c == a && d == b);
+          rev += (c == b && d == a);
+        }
+      if (fwd != 1 || rev != 1)
+        throw GeometryError(name + ": surface is not closed (edge " + std::to_string(a) + "-" + std::to_string(b) +
+                            " is shared by " + std::to_string(fwd + rev) + " face sides, expected 2)");
+    }
+  }
+  return p;
+}
+
+void ConvexPolyhedron::recompute_planes() {
+  for (int f = 0; f < n_faces_; ++f) {
+    // Newell's method: robust normal of a (nearly) planar polygon, magnitude = twice the area.
+    Vec3 n = Vec3::Zero(), c = Vec3::Zero();
+    const int m = face_size(f);
+    for (int j = 0; j < m; ++j) {
+      const Vec3& a = vertices_[face_vertex(f, j)];
+      const Vec3& b = vertices_[face_vertex(f, (j + 1) % m)];
+      n += a.cross(b);
+      c += a;
+    }
+    c /= m;
+    const double len = n.norm();
+    if (!(len > 0.0)) throw GeometryError("face " + std::to_string(f) + " has zero area");
+    normals_[f] = n / len;
+    offsets_[f] = normals_[f].dot(c);
+  }
+}
+
+ConvexPolyhedron ConvexPolyhedron::box(const Vec3& h) {
+  const Vec3 v[8] = {{-h.x(), -h.y(), -h.z()}, {h.x(), -h.y(), -h.z()}, {h.x(), h.y(), -h.z()},
+                     {-h.x(), h.y(), -h.z()},  {-h.x(), -h.y(), h.z()}, {h.x(), -h.y(), h.z()},
+                     {h.x(), h.y(), h.z()},    {-h.x(), h.y(), h.z()}};
+  const std::vector<std::vector<int>> f = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4},
+                                           {2, 3, 7, 6}, {1, 2, 6, 5}, {0, 4, 7, 3}};
+  if (!(h.minCoeff() > 0.0)) throw GeometryError("box: half extents must be positive");
+  return from_faces(std::span<const Vec3>(v, 8), f, "box");
+}
+
+ConvexPolyhedron ConvexPolyhedron::prism(std::span<const Vec2> poly, double z0, double z1) {
+  const int n = static_cast<int>(poly.size());
+  if (n < 3) throw GeometryError("prism: polygon needs at least 3 vertices");
+  if (!(z1 > z0)) throw GeometryError("prism: z1 must exceed z0");
+  std::vector<Vec3> v;
+  v.reserve(2 * n);
+  for (int i = 0; i < n; ++i) v.emplace_back(poly[i].x(), poly[i].y(), z0);
+  for (int i = 0; i < n; ++i) v.emplace_back(poly[i].x(), poly[i].y(), z1);
+  std::vector<std::vector<int>> f;
+  std::vector<int> bottom, top;
+  for (int i = n - 1; i >= 0; --i) bottom.push_back(i);
+  for (int i = 0; i < n; ++i) top.push_back(n + i);
+  f.push_back(bottom);
+  f.push_back(top);
+  for (int i = 0; i < n; ++i) {
+    const int j = (i + 1) % n;
+    f.push_back({i, j, n + j, n + i});
+  }
+  return from_faces(v, f, "prism");
+}
+
+void ConvexPolyhedron::transform_into(const Pose& pose, ConvexPolyhedron& out) const {
+  const Mat3 R = pose.q.toRotationMatrix();
+  out.n_vertices_ = n_vertices_;
+  out.n_faces_ = n_faces_;
+  for (int i = 0; i < n_vertices_; ++i) out.vertices_[i] = pose.x + R * vertices_[i];
+  for (int f = 0; f < n_faces_; ++f) {
+    out.normals_[f] = R * normals_[f];
+    out.offsets_[f] = offsets_[f] + out.normals_[f].dot(pose.x);
+  }
+  out.face_begin_ = face_begin_;
+  out.face_index_ = face_index_;
+}
+
+ConvexPolyhedron ConvexPolyhedron::transformed(const Pose& pose) const {
+  ConvexPolyhedron out;
+  transform_into(pose, out);
+  return out;
+}
+
+void ConvexPolyhedron::translate(const Vec3& t) {
+  for (int i = 0; i < n_vertices_; ++i) vertices_[i] += t;
+  for (int f = 0; f < n_faces_; ++f) offsets_[f] += normals_[f].dot(t);
+}
+
+Aabb ConvexPolyhedron::aabb() const {
+  Aabb b;
+  for (int i = 0; i < n_vertices_; ++i) b.expand(vertices_[i]);
+  return b;
+}
+
+BoundingSphere ConvexPolyhedron::bounding_sphere(const Vec3& center) const {
+  double r2 = 0.0;
+  for (int i = 0; i < n_vertices_; ++i) r2 = std::max(r2, (vertices_[i] - center).squaredNorm());
+  return {center, std::sqrt(r2)};
+}
+
+double ConvexPolyhedron::diameter() const {
+  double d2 = 0.0;
+  for (int i = 0; i < n_vertices_; ++i)
+    for (int j = i + 1; j < n_vertices_; ++j) d2 = std::max(d2, (vertices_[i] - vertices_[j]).squaredNorm());
+  return std::sqrt(d2);
+}
+
+Vec3 ConvexPolyhedron::vertex_mean() const {
+  Vec3 c = Vec3::Zero();
+  for (int i = 0; i < n_vertices_; ++i) c += vertices_[i];
+  return n_vertices_ ? Vec3(c / n_vertices_) : c;
+}
+
+bool ConvexPolyhedron::contains(const Vec3& p, double tol) const {
+  for (int f = 0; f < n_faces_; ++f)
+    if (plane_distance(f, p) > tol) return false;
+  return true;
+}
+
+}  // namespace ridgedem::geometry

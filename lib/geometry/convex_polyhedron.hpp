@@ -1,0 +1,95 @@
+// ridgedem/geometry/convex_polyhedron.hpp — a convex polyhedron with a fixed small capacity.
+//
+// Vertices, faces as vertex loops (counter-clockwise seen from outside) and outward plane equations
+// n·x = d with |n| = 1. Storage is inline (no heap), so copying, posing and clipping in the per-step paths
+// allocate nothing. Capacity: kMaxVertices vertices, kMaxFaces faces, kMaxFaceIndices face-vertex entries
+// (= twice the number of edges); this covers 3D Voronoi cells (≤ ~40 vertices, ~22 faces) and the prisms of
+// a 2D Voronoi floe (≤ ~15 sides).
+//
+// Construction (from_faces, box, prism) may allocate and validates: planarity within a tolerance relative to
+// the body size, convexity, closedness and positive volume; failures throw GeometryError naming the defect.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/types.hpp"
+
+namespace ridgedem::geometry {
+
+struct Aabb {
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity());
+  Vec3 hi = Vec3::Constant(-std::numeric_limits<double>::infinity());
+  void expand(const Vec3& p) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
+  bool overlaps(const Aabb& o) const {
+    return (lo.array() <= o.hi.array()).all() && (o.lo.array() <= hi.array()).all();
+  }
+};
+
+struct BoundingSphere {
+  Vec3 center = Vec3::Zero();
+  double radius = 0.0;
+};
+
+class ConvexPolyhedron {
+ public:
+  static constexpr int kMaxVertices = 48;
+  static constexpr int kMaxFaces = 32;
+  static constexpr int kMaxFaceIndices = 160;
+
+  ConvexPolyhedron() = default;
+
+  /// Builds from vertex coordinates and faces (vertex index loops, counter-clockwise from outside).
+  /// `name` is used in error messages. Throws GeometryError if capacity is exceeded, a face has fewer than
+  /// three vertices, the normals are inconsistent (not convex) or the volume is not positive.
+  static ConvexPolyhedron from_faces(std::span<const Vec3> vertices, const std::vector<std::vector<int>>& faces,
+                                     const std::string& name = "polyhedron");
+  /// Axis-aligned box centred at the origin with the given half extents [m].
+  static ConvexPolyhedron box(const Vec3& half_extents);
+  /// Right prism: the polygon (counter-clockwise in the xy plane) extruded from z0 to z1 > z0.
+  static ConvexPolyhedron prism(std::span<const Vec2> polygon_ccw, double z0, double z1);
+
+  int num_vertices() const { return n_vertices_; }
+  int num_faces() const { return n_faces_; }
+  const Vec3& vertex(int i) const { return vertices_[i]; }
+  const Vec3& normal(int f) const { return normals_[f]; }
+  double offset(int f) const { return offsets_[f]; }
+  int face_size(int f) const { return face_begin_[f + 1] - face_begin_[f]; }
+  int face_vertex(int f, int k) const { return face_index_[face_begin_[f] + k]; }
+
+  /// Returns this polyhedron moved by the rigid pose (world = x + R(q) body). Allocation-free.
+  ConvexPolyhedron transformed(const Pose& pose) const;
+  /// In-place variant writing into `out` (which may alias nothing else). Allocation-free.
+  void transform_into(const Pose& pose, ConvexPolyhedron& out) const;
+  /// Translates in place.
+  void translate(const Vec3& t);
+
+  Aabb aabb() const;
+  /// Sphere about `center` enclosing every vertex.
+  BoundingSphere bounding_sphere(const Vec3& center) const;
+  /// Largest distance between any two vertices (a size scale for relative tolerances).
+  double diameter() const;
+  /// Mean of the vertices (a robust interior point).
+  Vec3 vertex_mean() const;
+
+  /// Signed distance of p to the plane of face f (positive outside).
+  double plane_distance(int f, const Vec3& p) const { return normals_[f].dot(p) - offsets_[f]; }
+  /// True if p lies inside or within tol of the boundary.
+  bool contains(const Vec3& p, double tol = 0.0) const;
+
+  /// Recomputes plane equations from the vertex loops (Newell normals, offsets through the face centroid).
+  void recompute_planes();
+
+ private:
+  std::int32_t n_vertices_ = 0;
+  std::int32_t n_faces_ = 0;
+  std::array<Vec3, kMaxVertices> vertices_;
+  std::array<Vec3, kMaxFaces> normals_;
+  std::array<double, kMaxFaces> offsets_{};
+  std::array<std::uint16_t, kMaxFaces + 1> face_begin_{};
+  std::array<std::uint8_t, kMaxFaceIndices> face_index_{};
+};
+
+}  // namespace ridgedem::geometry

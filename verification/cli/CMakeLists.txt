@@ -1,0 +1,3 @@
+# Rung `cli`: the command line's contract (exit codes, one-line errors). Runs the real executable.
+add_test(NAME cli_usage COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage.sh $<TARGET_FILE:ridgedem>)
+set_tests_properties(cli_usage PROPERTIES LABELS "cli;verification" TIMEOUT 60)
