@@ -1,0 +1,13 @@
+# Google Benchmark programs, not part of ctest: bench_<x>.cpp -> bench_<x>, linked against every module.
+file(GLOB _benches CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+foreach(b ${_benches})
+  get_filename_component(stem ${b} NAME_WE)
+  add_executable(${stem} ${b})
+  target_link_libraries(${stem} PRIVATE benchmark::benchmark)
+  foreach(m core geometry bonds contact hydro integrate scene io analysis)
+    if(TARGET ridgedem_${m})
+      target_link_libraries(${stem} PRIVATE ridgedem_${m})
+    endif()
+  endforeach()
+  target_compile_definitions(${stem} PRIVATE RIDGEDEM_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+endforeach()

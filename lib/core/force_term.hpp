@@ -1,0 +1,45 @@
+// ridgedem/core/force_term.hpp — the interface every force module implements (bonds, contact, hydro, ...).
+//
+// The integrator owns a list of ForceTerms and, once per step, zeroes the accumulators and calls
+// accumulate() on each, in a fixed order. A ForceTerm must:
+//   * read positions x^n, q^n and the lagged velocities v^{n-1/2}, omega^{n-1/2} (standard explicit DEM),
+//   * ADD its forces/torques (about each centroid, world frame) into state.force / state.torque,
+//   * be deterministic for a fixed thread count (no atomics on floating point sums: compute per-interaction
+//     results in parallel, then gather per particle in a fixed order),
+//   * allocate nothing per step after its first steps (capacity may grow, amortised, as contacts appear),
+//   * never print or read files.
+#pragma once
+#include <cstdint>
+#include <string>
+
+#include "core/energy_ledger.hpp"
+#include "core/particle_state.hpp"
+
+namespace ridgedem {
+
+struct ForceContext {
+  double time = 0.0;      ///< t^n [s]
+  double dt = 0.0;        ///< step [s]
+  std::int64_t step = 0;  ///< n
+};
+
+/// A mode that limits the explicit step: angular frequency omega [rad/s] and damping ratio zeta of that mode.
+/// The central-difference limit for a damped mode is dt_crit = (2/omega)(sqrt(1+zeta^2) - zeta).
+struct StabilityHint {
+  double omega = 0.0;
+  double zeta = 0.0;
+  std::string where;  ///< human-readable origin ("beam 12 axial", "contact stiffness", ...)
+};
+
+class ForceTerm {
+ public:
+  virtual ~ForceTerm() = default;
+  virtual std::string name() const = 0;
+  virtual void accumulate(const ForceContext& ctx, ParticleState& state) = 0;
+  /// Adds this term's stored and dissipated energies to the ledger (cumulative since t = 0).
+  virtual void add_to_ledger(EnergyLedger& ledger) const = 0;
+  /// The most restrictive mode this term introduces (omega = 0 if none).
+  virtual StabilityHint stability(const ParticleState& state) const { return {}; }
+};
+
+}  // namespace ridgedem

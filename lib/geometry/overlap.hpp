@@ -1,0 +1,37 @@
+// ridgedem/geometry/overlap.hpp — intersection of two posed convex polyhedra (the contact narrow phase).
+//
+// I = A ∩ B. Returns V = vol(I), its centroid, and the contact area vector S = ∂V/∂x_A (sum of the area
+// vectors of the faces of I lying on ∂A; model.md §4.2). S points from A into B; B's is −S.
+// Also the rotational derivatives needed for the energy-exact elastic torque (model.md §4.3):
+//   ∂V/∂θ_A (about a point p_A) = moment_a + (centroid − p_A) × S,
+//   ∂V/∂θ_B (about p_B)        = moment_b + (centroid − p_B) × (−S),
+// with moment_a = Σ_{faces f of I on ∂A} A_f (c_f − centroid) × n_f (and moment_b likewise for ∂B).
+// Faces of A and B that are coplanar with the same outward normal (floe neighbours' tops and bottoms) lie on
+// both boundaries: their area is split half to each body, which keeps V(A,B) = V(B,A), S(A,B) = −S(B,A) and
+// equals the central difference of V there.
+// Robust for coplanar and touching faces, vertex-on-face, edge-on-edge, identical bodies, containment and
+// overlaps down to 1e-12 of a particle volume: never NaN, never throws in the per-step path. Allocation-free.
+#pragma once
+#include "geometry/convex_polyhedron.hpp"
+
+namespace ridgedem::geometry {
+
+struct Overlap {
+  double volume = 0.0;             ///< [m^3]; 0 when separated or touching
+  Vec3 centroid = Vec3::Zero();    ///< [m]
+  Vec3 area_vector = Vec3::Zero(); ///< S = ∂V/∂x_A [m^2]
+  Vec3 moment_a = Vec3::Zero();    ///< [m^3], see header comment
+  Vec3 moment_b = Vec3::Zero();    ///< [m^3]
+};
+
+/// Per-pair temporal-coherence hint (kept in the contact history): the implementation may store e.g. the
+/// last separating plane so that the next call can reject or clip faster. Zero-initialised = no hint.
+struct OverlapHint {
+  std::int16_t separating_face = -1;  ///< face index (A: >=0 .. nA-1, B: nA..) that separated last time
+  std::uint8_t flags = 0;
+};
+
+/// Computes the overlap of world-posed polyhedra a and b. Returns true if V > 0.
+bool overlap(const ConvexPolyhedron& a, const ConvexPolyhedron& b, Overlap& out, OverlapHint* hint = nullptr);
+
+}  // namespace ridgedem::geometry
