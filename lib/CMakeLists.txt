@@ -1,7 +1,10 @@
 # One library per concern; the DEPS lists are the import rule (see cmake/RidgedemHelpers.cmake).
-ridgedem_module(core PUBLIC_LIBS Eigen3::Eigen OpenMP::OpenMP_CXX)
+# core is declared here by hand: ridgedem_module(core) in lib/ would glob lib/*/*.cpp, i.e. every module's sources.
 configure_file(core/build_info.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp @ONLY)
-target_sources(ridgedem_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp)
+file(GLOB _core_src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
+add_library(ridgedem_core STATIC ${_core_src} ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp)
+target_include_directories(ridgedem_core PUBLIC ${PROJECT_SOURCE_DIR}/lib)
+target_link_libraries(ridgedem_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 
 foreach(m geometry bonds contact hydro integrate scene io analysis)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${m}/CMakeLists.txt)

@@ -1,29 +1,101 @@
-// `ridgedem info` — build and environment facts; with a case file (once io/ exists) the resolved case.
+// `ridgedem info` — build and environment facts; with a case file the resolved case, derived quantities
+// (masses, drafts, stable step) and the expected cost.
 #include <omp.h>
 
+#include <chrono>
+#include <cmath>
+#include <iomanip>
 #include <iostream>
 
 #include "cli/args.hpp"
 #include "core/build_info.hpp"
+#include "io/case_reader.hpp"
+#include "io/dependency_versions.hpp"
+#include "scene/scene_builder.hpp"
 
 namespace ridgedem::cli {
 namespace {
 
-int run_info(const std::vector<std::string>& argv) {
-  Args args("info", argv, {}, {});
-  args.expect_positional(0, 0, "");
+void print_build() {
   std::cout << "ridgedem " << build_info::version() << "\n"
             << "commit      " << build_info::commit() << "\n"
             << "compiler    " << build_info::compiler() << "\n"
             << "build type  " << build_info::build_type() << "\n"
             << "eigen       " << build_info::eigen_version_major() << "." << build_info::eigen_version_minor() << "."
-            << build_info::eigen_version_patch() << "\n"
-            << "openmp      " << _OPENMP << ", max threads " << omp_get_max_threads() << "\n";
+            << build_info::eigen_version_patch() << "\n";
+  for (const auto& [name, version] : io::dependency_versions()) {
+    std::string pad(name.size() < 12 ? 12 - name.size() : 1, ' ');
+    std::cout << name << pad << version << "\n";
+  }
+  std::cout << "openmp      " << _OPENMP << ", max threads " << omp_get_max_threads() << "\n";
+}
+
+const char* motion_name(Motion m) {
+  switch (m) {
+    case Motion::free: return "free";
+    case Motion::fixed: return "fixed";
+    case Motion::kinematic: return "kinematic";
+  }
+  return "?";
+}
+
+void print_case(const std::string& path, const std::vector<std::string>& overrides) {
+  const scene::CaseSpec spec = io::read_case_file(path, overrides);
+  std::cout << "\n# ---- resolved case: " << path << "\n" << io::resolved_case_text(spec.values);
+
+  scene::BuiltScene built = scene::build_scene(spec);
+  std::cout << "\n# ---- derived\n";
+  std::cout << std::setprecision(6);
+  for (std::size_t i = 0; i < built.bodies.size(); ++i) {
+    const auto& b = built.bodies[i];
+    std::cout << b.name << ": " << motion_name(spec.bodies[i].motion) << ", volume " << b.volume << " m^3, mass "
+              << b.mass << " kg, z from " << b.bottom << " to " << b.top << " m";
+    if (spec.water.enabled)
+      std::cout << ", draft rho_i/rho_w*h = " << b.draft_estimate << " m (equilibrium bottom at z = "
+                << spec.water.level - b.draft_estimate << " m if floating upright)";
+    std::cout << "\n";
+  }
+  integrate::Simulation sim(std::move(built.system), scene::simulation_params(spec));
+  const auto& st = sim.stable_step();
+  std::cout << "stable step estimate dt_crit = " << st.dt_crit << " s (limited by " << st.where << ")\n";
+  std::cout << "time step dt = " << sim.dt() << " s" << (spec.run.dt ? "" : " (auto: dt_safety x dt_crit)") << "\n";
+  const double steps = std::ceil(spec.run.duration / sim.dt() - 0.5);
+  std::cout << "expected cost: " << static_cast<long long>(steps) << " steps for " << spec.run.duration << " s";
+  // Measure a few steps (at most ~0.2 s wall) to extrapolate the wall time.
+  const auto t0 = std::chrono::steady_clock::now();
+  long long n = 0;
+  double el = 0.0;
+  while (n < 1000 && n < steps && el < 0.2) {
+    sim.step();
+    ++n;
+    el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  if (n > 0 && el > 0)
+    std::cout << ", about " << std::setprecision(3) << el / n * steps << " s wall with " << omp_get_max_threads()
+              << " threads (from " << n << " measured steps)";
+  std::cout << "\n";
+  const auto samples = [&](double interval) {
+    return interval > 0 ? static_cast<long long>(std::floor(spec.run.duration / interval)) + 1 : -1;
+  };
+  std::cout << "output: " << (spec.output.series_interval > 0 ? samples(spec.output.series_interval) : (long long)steps + 1)
+            << " series rows, " << (spec.output.snapshot_interval > 0 ? samples(spec.output.snapshot_interval) : 2)
+            << " snapshots\n";
+}
+
+int run_info(const std::vector<std::string>& argv) {
+  Args args("info", argv, {}, {}, {"--set"});
+  args.expect_positional(0, 1, "");
+  print_build();
+  if (!args.positional().empty()) print_case(args.positional()[0], args.values("--set"));
   return kExitOk;
 }
 
-CommandRegistrar reg{Command{"info", "show version, commit, compiler, dependencies and threads",
-                             "usage: ridgedem info\n\nPrints the build facts.", 10, run_info}};
+CommandRegistrar reg{Command{"info", "show build facts; with a case: the resolved case and its cost",
+                             "usage: ridgedem info [CASE.toml [--set section.key=value ...]]\n\n"
+                             "Prints version, commit, compiler, dependency versions and OpenMP threads. With a\n"
+                             "case file also the fully resolved case (every value explicit), masses and drafts of\n"
+                             "the bodies, the stable time-step estimate, the step used and the expected cost.",
+                             10, run_info}};
 
 }  // namespace
 }  // namespace ridgedem::cli

@@ -11,6 +11,7 @@
 #pragma once
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "core/energy_ledger.hpp"
 #include "core/particle_state.hpp"
@@ -40,6 +41,11 @@ class ForceTerm {
   virtual void add_to_ledger(EnergyLedger& ledger) const = 0;
   /// The most restrictive mode this term introduces (omega = 0 if none).
   virtual StabilityHint stability(const ParticleState& state) const { return {}; }
+  /// Opaque history for exact restarts (checkpoints): everything the term keeps between steps beyond the
+  /// particle state (contact springs, damage, cumulative dissipation). Empty for a stateless term.
+  /// restore_history(save_history()) on a freshly built term must continue bit for bit.
+  virtual std::vector<std::uint8_t> save_history() const { return {}; }
+  virtual void restore_history(const std::vector<std::uint8_t>& blob) {}
 };
 
 }  // namespace ridgedem

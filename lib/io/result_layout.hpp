@@ -9,7 +9,18 @@
 //                    counts (n_contacts, n_broken)
 //                    each dataset has a string attribute "unit"
 //   /snapshots/<k>   groups 0,1,...: attribute time; datasets x (N×3), q (N×4 w,x,y,z), v (N×3), omega (N×3)
+//                    (v, omega synchronised to the whole step t^n, world frame), attribute step (int64),
+//                    optional vertices (Σ_bodies n_vertices × 3, world frame, bodies in order; for XDMF);
+//                    /snapshots also holds times (K) and attribute count (K), written at completion
 //   /shapes          vertices (M×3, body frame), faces (flat index list), face_offsets, shape_of_body (N)
+//                    (faces index the rows of vertices; face_offsets has F+1 entries), plus shape_vertex_offsets
+//                    (S+1), shape_face_offsets (S+1), body_vertex_offsets (N+1: rows of snapshot vertices per
+//                    body), xdmf_topology (XDMF "Mixed" polygon list over snapshot vertices), face_body (body of
+//                    each XDMF cell)
+//   root attributes  run_token (uint64, ties the file to its checkpoints), complete (1 once finished)
+//   Series written by the rigid-body runner (io/run_driver): time, step, E_<ledger field> for every EnergyLedger
+//   field, E_stored, E_dissipated, E_balance (= stored + dissipated − work_in).
+//   While running the file is "<name>.part"; it is renamed to <name> when complete.
 //   /profiles/<k>    ridge profiles at requested delta (see scene/ridging): attribute delta; datasets x, top, bottom
 //                    (lines × bins), D, W
 //   /failures        datasets time, delta, beam, x, y, z, mode (0 tension, 1 shear, 2 mixed)
@@ -23,4 +34,14 @@ inline constexpr const char* kSnapshots = "/snapshots";
 inline constexpr const char* kShapes = "/shapes";
 inline constexpr const char* kProfiles = "/profiles";
 inline constexpr const char* kFailures = "/failures";
+// Names the reader (io/result_reader) relies on. Optional /meta attributes the analysis uses when present (the
+// CLI can supply them otherwise): h [m] deformable ice thickness, ridge_length [m] (= floe width L),
+// rigid_thickness [m], synthetic (int, 1 = generated placeholder data).
+inline constexpr const char* kAttrLayoutVersion = "layout_version";
+inline constexpr const char* kAttrH = "h";
+inline constexpr const char* kAttrRidgeLength = "ridge_length";
+inline constexpr const char* kAttrRigidThickness = "rigid_thickness";
+inline constexpr const char* kAttrSynthetic = "synthetic";
+inline constexpr const char* kSeriesDelta = "delta";
+inline constexpr const char* kSeriesForce = "F";
 }  // namespace ridgedem::io::layout

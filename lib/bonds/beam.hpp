@@ -1,0 +1,175 @@
+// ridgedem/bonds/beam.hpp — one co-rotational Timoshenko beam between two rigid particles: its data, how it is
+// built from a shared face, and the element-level kernel (kinematics, natural-mode forces, end loads).
+//
+// Model (model.md §2): 3D co-rotational beam of Crisfield (1990; 1997 vol. 2 ch. 17) with nodes at the particle
+// centroids, whose rotational DOFs are the particles' rotations. Deformation is measured in the co-rotated
+// element frame E = [e1 e2 e3] by six natural quantities:
+//   u    axial extension, u = (l^2 - L0^2)/(l + L0)                                                     [m]
+//   phi  torsion, theta2_1 - theta1_1                                                                  [rad]
+//   theta_a,2  nodal rotations about e2 (vertical flexure of a floe, I2 = b h^3/12), a = 1, 2             [rad]
+//   theta_a,3  nodal rotations about e3 (in-plane flexure, I3 = h b^3/12)                                [rad]
+// and the local Timoshenko natural stiffness (shear parameter Phi = 12 E I / (kappa G A L0^2), kappa = 5/6):
+//   N = EA/L0 u,  T = GJ/L0 phi,
+//   M_a1 = EI/(L0(1+Phi)) [(4+Phi) theta_1 + (2-Phi) theta_2],  M_a2 = EI/(L0(1+Phi)) [(2-Phi) theta_1 + (4+Phi) theta_2]
+// (the restriction of the full 12x12 local Timoshenko matrix to the deformational modes; exact for end loads).
+// Shear forces follow from moment equilibrium over the current chord l, V = (M1 + M2)/l, so the six end
+// loads are exactly self-equilibrated (total force and total moment about any point vanish to round-off).
+//
+// Transformation to global: the "simple" variant of model.md §2.3 step 5 — local end forces and moments are
+// rotated with E (f = E f_l). It is not the consistent variation (Crisfield's F^T) of the local quantities, so
+// the tangent is symmetric only at zero stress; ice beams fail at strains 1e-4..1e-3 where the difference is
+// negligible. Zero force under any rigid motion and node-order independence hold exactly (steps 1-4).
+//
+// Sign conventions: all loads returned are exerted BY the beam ON the particles (add them to the accumulators);
+// tension is N > 0 and pulls the particles together; node 1 = particle i, node 2 = particle j, e1 points i -> j.
+#pragma once
+#include <array>
+#include <cstdint>
+
+#include "core/particle_state.hpp"
+#include "core/types.hpp"
+
+namespace ridgedem::bonds {
+
+/// The rectangular cross-section of a beam (model.md §2.1): width b (in-plane, along e2), height h (along e3).
+struct BeamSection {
+  double b = 0.0;       ///< width [m]
+  double h = 0.0;       ///< height [m]
+  double A = 0.0;       ///< area b h [m^2]
+  double As = 0.0;      ///< shear area kappa A, kappa = 5/6 [m^2]
+  double I2 = 0.0;      ///< second moment about e2 (vertical flexure) b h^3/12 [m^4]
+  double I3 = 0.0;      ///< second moment about e3 (in-plane flexure) h b^3/12 [m^4]
+  double J = 0.0;       ///< St-Venant torsion constant of the rectangle [m^4]
+  double W2 = 0.0;      ///< section modulus for bending about e2, b h^2/6 [m^3]
+  double W3 = 0.0;      ///< section modulus for bending about e3, h b^2/6 [m^3]
+  double WT = 0.0;      ///< torsional section modulus J / min(b, h) [m^3]
+
+  /// Rectangle b x h; J = a c^3 [1/3 - 0.21 (c/a)(1 - c^4/(12 a^4))], a = max(b,h), c = min(b,h) (Roark).
+  static BeamSection rectangle(double b, double h, double shear_factor = 5.0 / 6.0);
+};
+
+/// Elastic and strength properties of the ice a beam is made of.
+struct BeamMaterial {
+  double E = 0.0;        ///< Young's modulus [Pa]
+  double nu = 0.3;       ///< Poisson's ratio [-] (G = E / (2(1+nu)))
+  double sigma_f = 0.0;  ///< tensile strength [Pa]
+  double tau_f = 0.0;    ///< shear strength [Pa] (the paper: tau_f = sigma_f)
+  double G_f = 0.0;      ///< fracture energy per unit area of the section [J/m^2]
+};
+
+/// The shared face that creates a beam (a FaceAdjacency-like record from the tessellation).
+struct BondFace {
+  std::int32_t i = -1, j = -1;  ///< the two particles (cells)
+  double b = 0.0;               ///< face width, the Voronoi edge length [m]
+  double area = 0.0;            ///< face area b h [m^2]; the height is area / b
+  Vec3 centroid = Vec3::Zero(); ///< face centroid, world [m] (used for failure positions)
+  Vec3 normal = Vec3::UnitX();  ///< face normal, world (informative; the beam axis is the centroid chord)
+};
+
+enum class BondState : std::uint8_t { intact = 0, softening = 1, broken = 2 };
+
+/// One beam. Built once; the kernel below reads it, BeamSet owns the history fields.
+struct Beam {
+  std::int32_t i = -1, j = -1;  ///< node 1 and node 2 particles
+  double L0 = 0.0;              ///< initial chord length |x_j - x_i| [m]
+  BeamSection sec;
+  double E = 0.0, G = 0.0;      ///< [Pa]
+  double phi2 = 0.0, phi3 = 0.0;///< shear parameters 12 E I / (kappa G A L0^2) for bending about e2, e3 [-]
+  // Natural stiffness constants.
+  double k_ax = 0.0;            ///< EA/L0 [N/m]
+  double k_t = 0.0;             ///< GJ/L0 [N m]
+  double k2_d = 0.0, k2_o = 0.0;///< EI2 (4+phi2)/(L0(1+phi2)), EI2 (2-phi2)/(L0(1+phi2)) [N m]
+  double k3_d = 0.0, k3_o = 0.0;///< same about e3 [N m]
+  /// Nodal triad offsets in the body frames: T_a = R(q_a) R(off_a), equal to E0 at creation.
+  Quat off1 = Quat::Identity(), off2 = Quat::Identity();
+  Vec3 face_body = Vec3::Zero();///< face centroid in the body frame of particle i [m]
+  // Strength and softening (parameters set by the softening law at BeamSet construction).
+  double sigma_f = 0.0, tau_f = 0.0, G_f = 0.0;
+  double u0 = 0.0;              ///< elastic elongation at tensile onset sigma_f L0 / E [m]
+  double w_c = 0.0;             ///< critical opening of the softening law [m]
+  /// Damping coefficients (stiffness-proportional per mode group: axial, torsion, about e2, about e3) [s].
+  std::array<double, 4> beta{0.0, 0.0, 0.0, 0.0};
+  // History.
+  double kappa = 0.0;           ///< max stress-to-strength ratio reached [-]
+  double D = 0.0;               ///< damage [0, 1]
+  BondState state = BondState::intact;
+};
+
+/// Builds the beam of `face` between the two particles at their current pose (nodes at the centroids).
+/// The initial frame is e1 = chord i -> j, e3 = `up` made orthogonal to e1 (world z by default; the face
+/// height direction), e2 = e3 x e1. Unless keep_order, node 1 is the smaller particle id.
+/// Throws GeometryError for coincident centroids or an `up` parallel to the chord.
+Beam make_beam(const BondFace& face, const ParticleState& state, const BeamMaterial& mat,
+               const Vec3& up = Vec3::UnitZ(), bool keep_order = false);
+
+/// The co-rotated configuration of a beam (model.md §2.3 steps 1-4).
+struct BeamKinematics {
+  Mat3 E;           ///< element triad [e1 e2 e3] (columns), world
+  double l = 0.0;   ///< current chord length [m]
+  double u = 0.0;   ///< axial extension [m]
+  Vec3 th1, th2;    ///< local nodal rotations (about e1, e2, e3) of node 1 and 2 [rad]
+};
+
+/// The six natural quantities conjugate to (u, phi, theta_12, theta_22, theta_13, theta_23).
+struct NaturalForces {
+  double N = 0.0;             ///< axial force, tension positive [N]
+  double T = 0.0;             ///< torque [N m]
+  double M21 = 0.0, M22 = 0.0;///< moments about e2 at node 1, 2 [N m]
+  double M31 = 0.0, M32 = 0.0;///< moments about e3 at node 1, 2 [N m]
+};
+
+/// Forces and moments (about each centroid, world) exerted by the beam on particle i (1) and j (2).
+struct EndLoads {
+  Vec3 f1 = Vec3::Zero(), m1 = Vec3::Zero(), f2 = Vec3::Zero(), m2 = Vec3::Zero();
+};
+
+BeamKinematics beam_kinematics(const Beam& bm, const Vec3& x1, const Quat& q1, const Vec3& x2, const Quat& q2);
+
+/// Elastic natural forces of the undamaged beam.
+NaturalForces elastic_forces(const Beam& bm, const BeamKinematics& k);
+
+/// Natural deformation rates (u', phi', theta' of each node relative to the rotating chord) from the
+/// particle velocities; they vanish exactly for any rigid velocity field.
+NaturalForces deformation_rates(const BeamKinematics& k, const Vec3& v1, const Vec3& w1, const Vec3& v2,
+                                const Vec3& w2);
+
+/// Stiffness-proportional damping natural forces beta_g K_g d'_g per mode group g (model.md §2.4).
+NaturalForces damping_forces(const Beam& bm, const NaturalForces& rates);
+
+/// Strain energy 1/2 d^T K d of the undamaged beam for the given kinematics [J].
+double strain_energy(const Beam& bm, const BeamKinematics& k);
+
+/// Maps natural forces to equilibrated end loads on the two particles.
+EndLoads end_loads(const BeamKinematics& k, const NaturalForces& f);
+
+/// Elastic end loads of an undamaged beam at the given poses (the whole kernel, for tests and tools).
+EndLoads elastic_end_loads(const Beam& bm, const Vec3& x1, const Quat& q1, const Vec3& x2, const Quat& q2);
+
+/// Stress measures of model.md §3.2 at the worse end: normal stress at the most stressed corner
+/// sigma = N/A + |M2|/W2 + |M3|/W3 and shear tau = sqrt(V2^2 + V3^2)/A (+ |T|/WT if with_torsion).
+struct EndStress {
+  double sigma = 0.0, tau = 0.0;  ///< [Pa]
+};
+std::array<EndStress, 2> end_stresses(const Beam& bm, const NaturalForces& f, double l, bool with_torsion);
+
+/// The full 12x12 local Timoshenko stiffness in E0 coordinates, DOF order (u1, w1, u2, w2) with u = displacement
+/// (e1, e2, e3) and w = rotation (e1, e2, e3) of each node: entries EA/L, 12EI/(L^3(1+Phi)), 6EI/(L^2(1+Phi)),
+/// EI(4+Phi)/(L(1+Phi)), EI(2-Phi)/(L(1+Phi)), GJ/L (Przemieniecki 1968; Kratos cr_beam_element_3D2N). K d gives
+/// the internal forces; the loads on the particles are -K d.
+Eigen::Matrix<double, 12, 12> local_stiffness(const Beam& bm);
+
+/// A two-particle mode of one beam, for stable-step estimates.
+struct BeamMode {
+  double omega = 0.0;  ///< angular frequency [rad/s] (0 if both particles are fixed)
+  double zeta = 0.0;   ///< damping ratio beta omega / 2 [-]
+};
+/// The highest mode of each group (axial, torsion, bending about e2, about e3) of the beam with its two
+/// particles (fixed or kinematic particles count as infinitely heavy), at the current orientation. Bending uses
+/// the 4-DOF (v1, theta1, v2, theta2) Timoshenko stiffness with lumped particle mass and the particle inertia
+/// about the bending axis; cross-inertia coupling between groups is neglected.
+std::array<BeamMode, 4> beam_modes(const Beam& bm, const ParticleState& s);
+
+/// Central-difference limit of a mode with lagged (v^{n-1/2}) damping: dt = (2/omega)(sqrt(1+zeta^2) - zeta).
+double damped_step_limit(double omega, double zeta);
+
+}  // namespace ridgedem::bonds

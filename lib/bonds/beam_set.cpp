@@ -1,0 +1,225 @@
+// ridgedem/bonds/beam_set.cpp — the beam ForceTerm (see beam_set.hpp).
+#include "bonds/beam_set.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace ridgedem::bonds {
+
+const char* to_string(FailureMode m) {
+  switch (m) {
+    case FailureMode::tension: return "tension";
+    case FailureMode::shear: return "shear";
+    default: return "mixed";
+  }
+}
+const char* to_string(BondEventKind k) { return k == BondEventKind::broken ? "broken" : "softening_onset"; }
+
+namespace {
+constexpr std::uint8_t kOnset = 1, kBroken = 2;
+FailureMode classify(double tension, double shear) {
+  if (tension >= 0.9) return FailureMode::tension;
+  if (shear >= 0.9) return FailureMode::shear;
+  return FailureMode::mixed;
+}
+NaturalForces scaled_sum(const NaturalForces& a, const NaturalForces& b, double s) {
+  return {s * (a.N + b.N), s * (a.T + b.T), s * (a.M21 + b.M21), s * (a.M22 + b.M22), s * (a.M31 + b.M31),
+          s * (a.M32 + b.M32)};
+}
+double dot(const NaturalForces& a, const NaturalForces& b) {
+  return a.N * b.N + a.T * b.T + a.M21 * b.M21 + a.M22 * b.M22 + a.M31 * b.M31 + a.M32 * b.M32;
+}
+}  // namespace
+
+BeamSet::BeamSet(std::vector<Beam> beams, const ParticleState& state, const BeamSetOptions& options)
+    : beams_(std::move(beams)),
+      damping_(damping_registry().create(options.damping, options.damping_params)),
+      criterion_(criterion_registry().create(options.criterion, options.criterion_params)),
+      softening_(softening_registry().create(options.softening, options.softening_params)),
+      n_particles_(state.size()) {
+  for (auto& bm : beams_) {
+    if (bm.i < 0 || bm.j < 0 || static_cast<std::size_t>(std::max(bm.i, bm.j)) >= n_particles_)
+      throw GeometryError("beam set: beam references a particle outside the state");
+    damping_->configure(bm, state);
+    softening_->configure(bm);
+  }
+  // Incidence lists (CSR), ascending beam id per particle.
+  inc_off_.assign(n_particles_ + 1, 0);
+  for (const auto& bm : beams_) {
+    ++inc_off_[bm.i + 1];
+    ++inc_off_[bm.j + 1];
+  }
+  for (std::size_t p = 0; p < n_particles_; ++p) inc_off_[p + 1] += inc_off_[p];
+  inc_.resize(inc_off_.back());
+  std::vector<std::int32_t> fill(inc_off_.begin(), inc_off_.end() - 1);
+  for (std::size_t b = 0; b < beams_.size(); ++b) {
+    inc_[fill[beams_[b].i]++] = static_cast<std::int32_t>(2 * b);
+    inc_[fill[beams_[b].j]++] = static_cast<std::int32_t>(2 * b + 1);
+  }
+  const std::size_t n = beams_.size();
+  loads_.assign(n, EndLoads{});
+  stored_.assign(n, 0.0);
+  damp_.assign(n, 0.0);
+  frac_.assign(n, 0.0);
+  flag_.assign(n, 0);
+  onset_shares_.assign(n, Vec2::Zero());
+  events_.reserve(64);
+}
+
+void BeamSet::accumulate(const ForceContext& ctx, ParticleState& s) {
+  const std::int64_t n = static_cast<std::int64_t>(beams_.size());
+  const FailureCriterion& crit = *criterion_;
+  const SofteningLaw& law = *softening_;
+  const bool damp_on = damping_on_;
+  bool any_event = false;
+#pragma omp parallel for schedule(static) reduction(|| : any_event)
+  for (std::int64_t b = 0; b < n; ++b) {
+    Beam& bm = beams_[b];
+    flag_[b] = 0;
+    if (bm.state == BondState::broken) continue;
+    const int i = bm.i, j = bm.j;
+    const BeamKinematics k = beam_kinematics(bm, s.x[i], s.q[i], s.x[j], s.q[j]);
+    const NaturalForces fe = elastic_forces(bm, k);
+    const double U0 = strain_energy(bm, k);
+    if (bm.sigma_f > 0.0 && bm.tau_f > 0.0) {
+      const auto st = end_stresses(bm, fe, k.l, crit.with_torsion);
+      const double s1 = crit.ratio(st[0].sigma / bm.sigma_f, st[0].tau / bm.tau_f);
+      const double s2 = crit.ratio(st[1].sigma / bm.sigma_f, st[1].tau / bm.tau_f);
+      const int worse = s2 > s1 ? 1 : 0;
+      const double sr = std::max(s1, s2);
+      if (sr > bm.kappa && sr > 1.0) {
+        if (bm.kappa <= 1.0) {
+          const ModeShares sh = crit.shares(st[worse].sigma / bm.sigma_f, st[worse].tau / bm.tau_f);
+          onset_shares_[b] = Vec2(sh.tension, sh.shear);
+          flag_[b] |= kOnset;
+          bm.state = BondState::softening;
+        }
+        const double g_old = law.dissipation_integral(bm, bm.kappa);
+        bm.kappa = sr;
+        bm.D = law.damage(bm, sr);
+        frac_[b] += U0 / (sr * sr) * (law.dissipation_integral(bm, sr) - g_old);
+        if (bm.D >= 1.0) {
+          bm.D = 1.0;
+          bm.state = BondState::broken;
+          flag_[b] |= kBroken;
+          loads_[b] = EndLoads{};
+          stored_[b] = 0.0;
+          any_event = true;
+          continue;
+        }
+      } else if (sr > bm.kappa) {
+        bm.kappa = sr;
+      }
+      any_event = any_event || flag_[b] != 0;
+    }
+    const double keep = 1.0 - bm.D;
+    NaturalForces fd{};
+    if (damp_on) {
+      const NaturalForces r = deformation_rates(k, s.v[i], s.omega[i], s.v[j], s.omega[j]);
+      fd = damping_forces(bm, r);
+      damp_[b] += ctx.dt * keep * dot(fd, r);
+    }
+    loads_[b] = end_loads(k, scaled_sum(fe, fd, keep));
+    stored_[b] = keep * U0;
+  }
+
+  // Deterministic gather: each particle sums its beams in ascending beam order.
+  const std::int64_t np = static_cast<std::int64_t>(n_particles_);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t p = 0; p < np; ++p) {
+    Vec3 f = Vec3::Zero(), m = Vec3::Zero();
+    for (std::int32_t e = inc_off_[p]; e < inc_off_[p + 1]; ++e) {
+      const std::int32_t code = inc_[e];
+      const EndLoads& L = loads_[code >> 1];
+      if (code & 1) {
+        f += L.f2;
+        m += L.m2;
+      } else {
+        f += L.f1;
+        m += L.m1;
+      }
+    }
+    s.force[p] += f;
+    s.torque[p] += m;
+  }
+
+  if (!any_event) return;
+  for (std::int64_t b = 0; b < n; ++b) {
+    if (!flag_[b]) continue;
+    const Beam& bm = beams_[b];
+    BondEvent ev;
+    ev.time = ctx.time;
+    ev.step = ctx.step;
+    ev.beam = static_cast<std::int32_t>(b);
+    ev.i = bm.i;
+    ev.j = bm.j;
+    ev.tension_share = onset_shares_[b].x();
+    ev.shear_share = onset_shares_[b].y();
+    ev.mode = classify(ev.tension_share, ev.shear_share);
+    ev.position = s.x[bm.i] + s.q[bm.i] * bm.face_body;
+    if (flag_[b] & kOnset) {
+      ev.kind = BondEventKind::softening_onset;
+      events_.push_back(ev);
+    }
+    if (flag_[b] & kBroken) {
+      ev.kind = BondEventKind::broken;
+      events_.push_back(ev);
+    }
+  }
+}
+
+double BeamSet::elastic_energy() const {
+  double e = 0.0;
+  for (double v : stored_) e += v;
+  return e;
+}
+double BeamSet::damping_energy() const {
+  double e = 0.0;
+  for (double v : damp_) e += v;
+  return e;
+}
+double BeamSet::fracture_energy() const {
+  double e = 0.0;
+  for (double v : frac_) e += v;
+  return e;
+}
+
+void BeamSet::add_to_ledger(EnergyLedger& ledger) const {
+  ledger.beam_elastic += elastic_energy();
+  ledger.beam_damping += damping_energy();
+  ledger.fracture += fracture_energy();
+}
+
+StabilityHint BeamSet::stability(const ParticleState& s) const {
+  static const char* group[4] = {"axial", "torsion", "bending about e2", "bending about e3"};
+  StabilityHint best;
+  double best_dt = std::numeric_limits<double>::infinity();
+  for (std::size_t b = 0; b < beams_.size(); ++b) {
+    if (beams_[b].state == BondState::broken) continue;
+    const auto modes = beam_modes(beams_[b], s);
+    for (int g = 0; g < 4; ++g) {
+      const double zeta = damping_on_ ? modes[g].zeta : 0.0;
+      const double dt = damped_step_limit(modes[g].omega, zeta);
+      if (dt < best_dt) {
+        best_dt = dt;
+        best.omega = modes[g].omega;
+        best.zeta = zeta;
+        best.where = "beam " + std::to_string(b) + " " + group[g];
+      }
+    }
+  }
+  return best;
+}
+
+bool BeamSet::excludes_contact(std::int32_t i, std::int32_t j) const {
+  if (i < 0 || j < 0 || static_cast<std::size_t>(std::max(i, j)) >= n_particles_) return false;
+  for (auto e = incidence_begin(i); e != incidence_end(i); ++e) {
+    const Beam& bm = beams_[*e >> 1];
+    const std::int32_t other = (*e & 1) ? bm.i : bm.j;
+    if (other == j && bm.state == BondState::intact) return true;
+  }
+  return false;
+}
+
+}  // namespace ridgedem::bonds

@@ -1,0 +1,113 @@
+// ridgedem/bonds/beam_set.hpp — all beams of a scene as one ForceTerm: co-rotational Timoshenko forces with
+// viscous damping, the mixed-mode failure check and cohesive softening, the failure log and the bond states the
+// contact module reads.
+//
+// Per step (model.md §2-3): every beam is evaluated in parallel into its own slot (end loads, stored energy,
+// dissipation), then each particle gathers its beams' loads in a fixed order (precomputed incidence lists,
+// ascending beam id), so results are bit-identical for a fixed thread count and independent of scheduling.
+// Failure uses the elastic (undamped, undamaged "trial") forces only; (1 - D) scales elastic and damping forces.
+// Nothing is allocated per step except the failure log when events occur.
+//
+// Energy (added by add_to_ledger, cumulative): beam_elastic = sum (1 - D) U0 over intact and softening beams;
+// beam_damping = sum dt (1 - D) f_d . d' (power of the damping forces at the lagged velocities, first order in dt);
+// fracture = the damage dissipation of softening_law.hpp (exact on proportional paths).
+//
+// Contact coupling (model.md §1.2.7): a pair joined by an intact beam is excluded from contact; from the onset of
+// softening on, the pair is a contact candidate. The contact module reads excludes_contact(i, j) or follows
+// events() with its own cursor (events are appended in beam order within a step).
+#pragma once
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "bonds/beam.hpp"
+#include "bonds/beam_damping.hpp"
+#include "bonds/failure_criterion.hpp"
+#include "bonds/softening_law.hpp"
+#include "core/force_term.hpp"
+
+namespace ridgedem::bonds {
+
+/// Model choices by registry key, with their parameters.
+struct BeamSetOptions {
+  std::string damping = "stiffness_proportional";
+  ParameterMap damping_params{};  ///< e.g. {"zeta", 0.75}
+  std::string criterion = "schreyer_parabola";
+  ParameterMap criterion_params{};
+  std::string softening = "linear_cohesive";
+  ParameterMap softening_params{};
+};
+
+enum class BondEventKind : std::uint8_t { softening_onset = 0, broken = 1 };
+/// Failure mode from the shares of s: tension if the tension share >= 0.9, shear if the shear share >= 0.9.
+enum class FailureMode : std::uint8_t { tension = 0, shear = 1, mixed = 2 };
+const char* to_string(FailureMode m);
+const char* to_string(BondEventKind k);
+
+struct BondEvent {
+  double time = 0.0;            ///< [s]
+  std::int64_t step = 0;
+  std::int32_t beam = -1, i = -1, j = -1;
+  BondEventKind kind = BondEventKind::softening_onset;
+  FailureMode mode = FailureMode::mixed;  ///< at onset (repeated in the broken event)
+  double tension_share = 0.0, shear_share = 0.0;
+  Vec3 position = Vec3::Zero();  ///< current face centroid (moves with particle i) [m]
+};
+
+class BeamSet final : public ForceTerm {
+ public:
+  /// Takes the beams (from make_beam), configures damping and softening parameters from `state` (masses and
+  /// inertias as they are now). Throws InputError for an unknown model key or unusable parameters.
+  BeamSet(std::vector<Beam> beams, const ParticleState& state, const BeamSetOptions& options = {});
+
+  std::string name() const override { return "beams"; }
+  void accumulate(const ForceContext& ctx, ParticleState& state) override;
+  void add_to_ledger(EnergyLedger& ledger) const override;
+  /// The most restrictive two-particle mode over all unbroken beams, with its own damping ratio
+  /// zeta_k = beta omega_k / 2 and the damped limit (2/omega)(sqrt(1+zeta^2) - zeta). It is a per-beam estimate:
+  /// a particle with d beams can have a lattice mode up to ~sqrt(d) times faster (model.md §6), so integrators
+  /// should keep a safety factor or measure omega_max of the lattice.
+  StabilityHint stability(const ParticleState& state) const override;
+
+  std::size_t size() const { return beams_.size(); }
+  const std::vector<Beam>& beams() const { return beams_; }
+  const Beam& beam(std::size_t b) const { return beams_[b]; }
+  BondState state(std::size_t b) const { return beams_[b].state; }
+  /// The loads of beam b on its particles at the last accumulate() (zero once broken).
+  const EndLoads& loads(std::size_t b) const { return loads_[b]; }
+  const std::vector<BondEvent>& events() const { return events_; }
+  /// True if an intact beam joins i and j (contact between them is then excluded).
+  bool excludes_contact(std::int32_t i, std::int32_t j) const;
+  /// Beams of particle p, ascending: entries are 2*beam + side (side 0: node 1, side 1: node 2).
+  const std::int32_t* incidence_begin(std::int32_t p) const { return inc_.data() + inc_off_[p]; }
+  const std::int32_t* incidence_end(std::int32_t p) const { return inc_.data() + inc_off_[p + 1]; }
+
+  /// Damping on/off (dynamic relaxation switches it off); the coefficients are kept.
+  void set_damping_enabled(bool on) { damping_on_ = on; }
+  bool damping_enabled() const { return damping_on_; }
+  const FailureCriterion& criterion() const { return *criterion_; }
+  const SofteningLaw& softening() const { return *softening_; }
+
+  double elastic_energy() const;   ///< [J]
+  double damping_energy() const;   ///< cumulative [J]
+  double fracture_energy() const;  ///< cumulative [J]
+
+ private:
+  std::vector<Beam> beams_;
+  std::unique_ptr<BeamDamping> damping_;
+  std::unique_ptr<FailureCriterion> criterion_;
+  std::unique_ptr<SofteningLaw> softening_;
+  bool damping_on_ = true;
+  std::size_t n_particles_ = 0;
+  std::vector<std::int32_t> inc_off_, inc_;
+  // Per-beam slots written by the parallel loop.
+  std::vector<EndLoads> loads_;
+  std::vector<double> stored_, damp_, frac_;
+  std::vector<std::uint8_t> flag_;
+  std::vector<Vec2> onset_shares_;
+  std::vector<BondEvent> events_;
+};
+
+}  // namespace ridgedem::bonds

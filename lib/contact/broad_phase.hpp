@@ -1,0 +1,75 @@
+// ridgedem/contact/broad_phase.hpp — candidate contact pairs: a cell list over AABBs inflated by a Verlet skin.
+//
+// Algorithm (standard linked-cell / Verlet-list DEM broad phase, e.g. Allen & Tildesley 1987 §5.3):
+//  * At a (re)build every body's AABB is inflated by skin/2 on each side. Bodies whose inflated extent exceeds
+//    large_body_factor x the median extent (walls, the rigid floe) are "large": they are not binned but tested
+//    against every other body (O(N) per large body), so a huge body cannot blow up the grid.
+//  * The small bodies are binned in a dense uniform grid whose cell edge is the largest small inflated extent
+//    (so a body covers at most 2 cells per axis); the number of cells per axis follows the bounding box, so a
+//    thin, wide domain (0.05-2 m thick, tens of metres wide) gets one or two layers in z — effectively 2D
+//    binning. If the grid would exceed ~4 cells per body the edge is enlarged.
+//  * A pair is reported once: by the cell containing the lower corner of the intersection of the two boxes.
+//  * Pairs where neither body moves freely are skipped; pairs for which the exclusion predicate returns true
+//    (e.g. joined by an intact beam) or which are in the sorted exclusion list are skipped.
+//  * Output: pair keys (i << 32 | j, i < j), sorted ascending — deterministic, independent of thread count.
+// Rebuild rule: a vertex of body k has moved at most d_k = |x_k - x_k^0| + 2 r_k |vec(q_k q_k^{0,-1})| since
+// the build (r_k = bounding radius about the centroid), so while max_k d_k <= skin/2 every current AABB lies
+// inside its inflated build AABB and the list is a superset of the touching pairs. update() rebuilds when
+// max d_k > skin/2, when the body count changes, or after invalidate() (exclusions changed, beam softened).
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "core/particle_state.hpp"
+#include "geometry/posed_shapes.hpp"
+
+namespace ridgedem::contact {
+
+class BroadPhase {
+ public:
+  /// True if the pair (i < j) must not be a contact candidate. Called only at rebuilds, from one thread.
+  using Exclusion = std::function<bool(std::int32_t, std::int32_t)>;
+
+  /// skin [m] >= 0; large_body_factor [-] > 1.
+  explicit BroadPhase(double skin = 0.0, double large_body_factor = 4.0);
+
+  void set_exclusion(Exclusion predicate);
+  /// Sorted, unique pair keys (pair_key(i, j), i < j) that are never candidates.
+  void set_excluded_pairs(std::vector<std::uint64_t> sorted_keys);
+  /// Forces a rebuild at the next update().
+  void invalidate() { dirty_ = true; }
+
+  /// Rebuilds the list if the rule above demands it; returns true if it did. `shapes` must be posed at `s`.
+  bool update(const ParticleState& s, const geometry::PosedShapes& shapes);
+
+  const std::vector<std::uint64_t>& pairs() const { return pairs_; }
+  std::int64_t rebuilds() const { return rebuilds_; }
+  double skin() const { return skin_; }
+  std::size_t num_large() const { return large_.size(); }
+  /// Largest vertex displacement bound since the last build [m] (as of the last update()).
+  double max_displacement() const { return max_disp_; }
+
+ private:
+  void rebuild(const ParticleState& s, const geometry::PosedShapes& shapes);
+  bool keep(const ParticleState& s, std::int32_t i, std::int32_t j) const;
+
+  double skin_, large_factor_;
+  bool dirty_ = true;
+  std::int64_t rebuilds_ = 0;
+  double max_disp_ = 0.0;
+  Exclusion exclude_;
+  std::vector<std::uint64_t> excluded_;
+  std::vector<std::uint64_t> pairs_;
+  // Build snapshot:
+  std::vector<Vec3> x0_;
+  std::vector<Quat> q0_;
+  std::vector<double> radius_;
+  // Scratch (capacity reused across rebuilds):
+  std::vector<geometry::Aabb> box_;
+  std::vector<std::int32_t> small_, large_, cell_start_, cell_items_;
+  std::vector<double> extent_;
+  std::vector<std::vector<std::uint64_t>> thread_pairs_;
+};
+
+}  // namespace ridgedem::contact

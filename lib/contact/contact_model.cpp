@@ -1,0 +1,151 @@
+// ridgedem/contact/contact_model.cpp — see contact_model.hpp.
+#include "contact/contact_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.hpp"
+#include "geometry/overlap.hpp"
+
+namespace ridgedem::contact {
+
+void ContactParams::validate() const {
+  auto bad = [](const std::string& key, double v, const std::string& why) {
+    throw InputError("contact." + key, std::to_string(v), why);
+  };
+  if (!(k_v > 0.0) || !std::isfinite(k_v)) bad("k_v", k_v, "volumetric stiffness must be positive [N/m^3]");
+  if (!(damping_ratio >= 0.0)) bad("damping_ratio", damping_ratio, "must be >= 0");
+  if (!(friction >= 0.0)) bad("friction", friction, "must be >= 0");
+  if (!(tangential_ratio >= 0.0)) bad("tangential_ratio", tangential_ratio, "must be >= 0");
+  if (!(skin >= 0.0)) bad("skin", skin, "must be >= 0 [m]");
+  if (!(large_body_factor > 1.0)) bad("large_body_factor", large_body_factor, "must be > 1");
+  if (torque != "exact" && torque != "centroid")
+    throw InputError("contact.torque", torque, "expected \"exact\" or \"centroid\"");
+}
+
+ContactModel::ContactModel(const geometry::PosedShapes& shapes, ContactParams params)
+    : shapes_(shapes), params_(std::move(params)), broad_(params_.skin, params_.large_body_factor) {
+  params_.validate();
+  law_ = make_force_law(params_);
+  settings_ = PairSettings::from(params_, *law_);
+}
+
+void ContactModel::rebuild_gather(std::size_t n) {
+  const auto& recs = history_.records();
+  gather_start_.assign(n + 1, 0);
+  for (const auto& r : recs) {
+    ++gather_start_[key_first(r.key) + 1];
+    ++gather_start_[key_second(r.key) + 1];
+  }
+  for (std::size_t p = 0; p < n; ++p) gather_start_[p + 1] += gather_start_[p];
+  gather_item_.resize(gather_start_[n]);
+  std::vector<std::int32_t> fill(gather_start_.begin(), gather_start_.end() - 1);
+  for (std::size_t k = 0; k < recs.size(); ++k) {  // ascending pair index per particle
+    gather_item_[fill[key_first(recs[k].key)]++] = static_cast<std::int32_t>(2 * k);
+    gather_item_[fill[key_second(recs[k].key)]++] = static_cast<std::int32_t>(2 * k + 1);
+  }
+}
+
+void ContactModel::accumulate(const ForceContext& ctx, ParticleState& s) {
+  const std::size_t n = s.size();
+  if (broad_.update(s, shapes_) || gather_start_.size() != n + 1) {
+    history_.merge(broad_.pairs());
+    rebuild_gather(n);
+  }
+  auto& recs = history_.records();
+  const std::int64_t np = static_cast<std::int64_t>(recs.size());
+  results_.resize(recs.size());
+
+  std::size_t tests = 0;
+#pragma omp parallel for schedule(dynamic, 32) reduction(+ : tests)
+  for (std::int64_t k = 0; k < np; ++k) {
+    ContactRecord& rec = recs[k];
+    const std::int32_t i = key_first(rec.key), j = key_second(rec.key);
+    geometry::Overlap ov;
+    if (shapes_.aabb[i].overlaps(shapes_.aabb[j])) {
+      ++tests;
+      geometry::overlap(shapes_.world[i], shapes_.world[j], ov, &rec.hint);
+    }
+    PairKinematics kin;
+    kin.x_i = s.x[i];
+    kin.x_j = s.x[j];
+    kin.v_i = s.v[i];
+    kin.v_j = s.v[j];
+    kin.w_i = s.omega[i];
+    kin.w_j = s.omega[j];
+    const bool fi = s.is_free(i), fj = s.is_free(j);
+    kin.m_eff = (fi && fj) ? s.mass[i] * s.mass[j] / (s.mass[i] + s.mass[j]) : (fi ? s.mass[i] : s.mass[j]);
+    evaluate_pair(settings_, ov, kin, ctx.dt, rec, results_[k]);
+  }
+  narrow_tests_ = tests;
+
+#pragma omp parallel for schedule(static)
+  for (std::int64_t p = 0; p < static_cast<std::int64_t>(n); ++p) {
+    Vec3 f = Vec3::Zero(), t = Vec3::Zero();
+    for (std::int32_t e = gather_start_[p]; e < gather_start_[p + 1]; ++e) {
+      const std::int32_t item = gather_item_[e];
+      const PairForce& r = results_[item >> 1];
+      if (item & 1) {
+        f -= r.force_i;
+        t += r.torque_j;
+      } else {
+        f += r.force_i;
+        t += r.torque_i;
+      }
+    }
+    s.force[p] += f;
+    s.torque[p] += t;
+  }
+
+  std::size_t carrying = 0;
+  for (const PairForce& r : results_) {
+    w_viscous_ += r.d_viscous;
+    w_plastic_ += r.d_plastic;
+    w_friction_ += r.d_friction;
+    carrying += r.carrying ? 1 : 0;
+  }
+  carrying_ = carrying;
+}
+
+double ContactModel::stored() const {
+  double e = 0.0;
+  for (const auto& r : history_.records()) e += r.stored;
+  return e;
+}
+
+void ContactModel::add_to_ledger(EnergyLedger& ledger) const {
+  ledger.contact_elastic += stored();
+  ledger.contact_viscous += w_viscous_;
+  ledger.contact_plastic += w_plastic_;
+  ledger.contact_friction += w_friction_;
+}
+
+StabilityHint ContactModel::stability(const ParticleState& s) const {
+  StabilityHint h;
+  h.zeta = params_.damping_ratio;
+  h.where = "contact stiffness";
+  double w2 = 0.0;
+  for (const auto& r : history_.records())
+    if (r.touching && r.m_eff > 0.0) w2 = std::max(w2, r.k_n / r.m_eff);
+  if (w2 == 0.0) {
+    // No contact yet: a flat contact of area A_ref (or of the smallest face scale) on the lightest free body.
+    double m_min = std::numeric_limits<double>::infinity(), a = params_.a_ref;
+    for (std::size_t k = 0; k < s.size(); ++k)
+      if (s.is_free(k)) {
+        m_min = std::min(m_min, s.mass[k]);
+        if (!(a > 0.0)) {
+          const auto& b = shapes_.aabb.size() > k ? shapes_.aabb[k] : geometry::Aabb{};
+          const Vec3 e = b.hi - b.lo;
+          if (std::isfinite(e.maxCoeff())) a = std::max(a, e.maxCoeff() * e.maxCoeff());
+        }
+      }
+    if (std::isfinite(m_min) && a > 0.0) {
+      const double aref = params_.a_ref > 0.0 ? params_.a_ref : a;
+      w2 = law_->normal_stiffness(0.0, a, aref) / (0.5 * m_min);
+    }
+  }
+  h.omega = std::sqrt(w2);
+  return h;
+}
+
+}  // namespace ridgedem::contact

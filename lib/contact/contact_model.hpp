@@ -1,0 +1,73 @@
+// ridgedem/contact/contact_model.hpp — the polyhedral contact ForceTerm: broad phase + narrow phase + history
+// + force law (model.md §4).
+//
+// Per step: (1) the broad phase updates its Verlet list (rebuild rule in broad_phase.hpp) and, on a rebuild, the
+// history is merged with the new sorted candidates and the per-particle gather lists are rebuilt;
+// (2) in parallel over candidate pairs (i < j): cheap AABB rejection on the current boxes, then
+// geometry::overlap(world[i], world[j]) with the pair's hint, then evaluate_pair (pair_force.hpp) into a per-pair
+// result; (3) in parallel over particles, each particle sums its pairs' results in ascending pair order and
+// adds them to state.force / state.torque (fixed, non-free bodies included: their sums are reaction forces).
+// Each particle's sum has a fixed order, so the result is bit-identical for ANY thread count.
+// (4) the dissipation increments are summed serially in pair order into the cumulative totals.
+// The shapes are read from a geometry::PosedShapes owned by the System and posed at x^n before accumulate().
+// Fixed/kinematic bodies use the same pipeline; their m* is that of the free partner.
+#pragma once
+#include <memory>
+#include <vector>
+
+#include "contact/broad_phase.hpp"
+#include "contact/contact_history.hpp"
+#include "contact/contact_params.hpp"
+#include "contact/force_law.hpp"
+#include "contact/pair_force.hpp"
+#include "core/force_term.hpp"
+#include "geometry/posed_shapes.hpp"
+
+namespace ridgedem::contact {
+
+class ContactModel final : public ForceTerm {
+ public:
+  /// `shapes` must outlive the model. Throws InputError on invalid params.
+  ContactModel(const geometry::PosedShapes& shapes, ContactParams params);
+
+  std::string name() const override { return "contact"; }
+  void accumulate(const ForceContext& ctx, ParticleState& state) override;
+  /// Adds contact_elastic (stored now) and the cumulative contact_viscous, contact_plastic, contact_friction.
+  void add_to_ledger(EnergyLedger& ledger) const override;
+  /// Largest sqrt(k_n / m*) over the touching contacts (k_n = law stiffness, e.g. k_V A_c^2/A_ref), with zeta_c;
+  /// before any contact: k_V A_ref (potential law, A_c = A_ref) or k_V sqrt(A_min) on the smallest free mass.
+  StabilityHint stability(const ParticleState& state) const override;
+
+  const ContactParams& params() const { return params_; }
+  BroadPhase& broad_phase() { return broad_; }
+  const BroadPhase& broad_phase() const { return broad_; }
+  const ContactHistory& history() const { return history_; }
+  /// Contacts that exerted a force at the last step.
+  std::size_t carrying_contacts() const { return carrying_; }
+  /// Candidate pairs whose overlap was computed at the last step (not rejected by the AABB test).
+  std::size_t narrow_phase_tests() const { return narrow_tests_; }
+
+  /// Cumulative dissipation [J] since construction.
+  double dissipated_viscous() const { return w_viscous_; }
+  double dissipated_plastic() const { return w_plastic_; }
+  double dissipated_friction() const { return w_friction_; }
+  /// Energy stored in the contacts now [J].
+  double stored() const;
+
+ private:
+  void rebuild_gather(std::size_t n_particles);
+
+  const geometry::PosedShapes& shapes_;
+  ContactParams params_;
+  std::unique_ptr<ForceLaw> law_;
+  PairSettings settings_;
+  BroadPhase broad_;
+  ContactHistory history_;
+  std::vector<PairForce> results_;
+  std::vector<std::int32_t> gather_start_;  ///< CSR over particles
+  std::vector<std::int32_t> gather_item_;   ///< 2 * pair index + side (0: first, 1: second)
+  std::size_t carrying_ = 0, narrow_tests_ = 0;
+  double w_viscous_ = 0.0, w_plastic_ = 0.0, w_friction_ = 0.0;
+};
+
+}  // namespace ridgedem::contact

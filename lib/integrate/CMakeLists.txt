@@ -1,0 +1,2 @@
+# integrate: central-difference rigid-body step, stable-step estimate, instability guard (model.md §6).
+ridgedem_module(integrate DEPS geometry hydro)

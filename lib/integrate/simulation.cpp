@@ -1,0 +1,320 @@
+// ridgedem/integrate/simulation.cpp — the central-difference rigid-body integrator (see simulation.hpp).
+#include "integrate/simulation.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "core/error.hpp"
+
+namespace ridgedem::integrate {
+
+/// Below this many particles the loops run serially: thread start-up costs more than the work (and on an
+/// oversubscribed machine far more).
+constexpr std::size_t kParallelMin = 256;
+
+namespace {
+
+/// Unit quaternion of the rotation vector theta (angle |theta| about theta/|theta|): exp(½ theta) in quaternion
+/// form. The small-angle branch keeps second-order Taylor terms (relative error < 1e-20 below 1e-4 rad).
+Quat rotation_exp(const Vec3& theta) {
+  const double a2 = theta.squaredNorm();
+  double c, s;
+  if (a2 < 1e-8) {
+    c = 1.0 - a2 / 8.0;
+    s = 0.5 - a2 / 48.0;
+  } else {
+    const double a = std::sqrt(a2);
+    c = std::cos(0.5 * a);
+    s = std::sin(0.5 * a) / a;
+  }
+  return Quat(c, s * theta.x(), s * theta.y(), s * theta.z());
+}
+
+/// omega = R J⁻¹ Rᵀ l for principal moments J (body frame) [rad/s].
+Vec3 omega_from_l(const Quat& q, const Vec3& J, const Vec3& l) {
+  const Vec3 lb = q.conjugate() * l;
+  return q * Vec3(lb.x() / J.x(), lb.y() / J.y(), lb.z() / J.z());
+}
+
+/// l = R J Rᵀ omega.
+Vec3 l_from_omega(const Quat& q, const Vec3& J, const Vec3& w) {
+  const Vec3 wb = q.conjugate() * w;
+  return q * Vec3(J.x() * wb.x(), J.y() * wb.y(), J.z() * wb.z());
+}
+
+std::string num(double x) {
+  std::ostringstream o;
+  o.precision(6);
+  o << x;
+  return o.str();
+}
+
+}  // namespace
+
+Simulation::Simulation(System&& system, const SimulationParams& params)
+    : sys_(std::make_unique<System>(std::move(system))), params_(params), guard_(params.guard) {
+  init(params, nullptr);
+}
+
+Simulation::Simulation(System&& system, const SimulationParams& params, const SimulationCheckpoint& restart)
+    : sys_(std::make_unique<System>(std::move(system))), params_(params), guard_(params.guard) {
+  init(params, &restart);
+}
+
+void Simulation::init(const SimulationParams& params, const SimulationCheckpoint* restart) {
+  System& sys = *sys_;
+  ParticleState& s = sys.state;
+  const std::size_t n = s.size();
+
+  // Validation of what the scene handed over.
+  for (std::size_t i = 0; i < n; ++i) {
+    if (s.shape[i] < 0 || static_cast<std::size_t>(s.shape[i]) >= sys.shapes->body.size())
+      throw InputError("particle[" + std::to_string(i) + "].shape", std::to_string(s.shape[i]),
+                       "no such entry in the shape table");
+    if (s.is_free(i) && !(s.mass[i] > 0.0 && (s.inertia[i].array() > 0.0).all()))
+      throw InputError("particle[" + std::to_string(i) + "].mass", num(s.mass[i]),
+                       "a free body needs a positive mass and positive principal moments");
+  }
+  if (!sys.exposed_faces.empty() && sys.exposed_faces.size() != n)
+    throw InputError("exposed_faces", std::to_string(sys.exposed_faces.size()),
+                     "must be empty or hold one mask per particle (" + std::to_string(n) + ")");
+  const Vec3 g = sys.environment.gravity;
+  const auto& water = sys.environment.water;
+  if (water.enabled) {
+    if (!(g.z() < 0.0) || std::abs(g.x()) > 1e-12 * g.norm() || std::abs(g.y()) > 1e-12 * g.norm())
+      throw InputError("environment.gravity", "(" + num(g.x()) + ", " + num(g.y()) + ", " + num(g.z()) + ")",
+                       "must point along -z when water is enabled (the water plane is z = level)");
+    if (!(water.rho_w > 0.0)) throw InputError("water.rho_w", num(water.rho_w), "must be positive");
+    if (!(water.drag_coefficient >= 0.0))
+      throw InputError("water.drag_coefficient", num(water.drag_coefficient), "must be non-negative");
+  }
+  if (params.rotation_iterations < 1)
+    throw InputError("run.rotation_iterations", std::to_string(params.rotation_iterations), "must be >= 1");
+
+  for (std::size_t i = 0; i < n; ++i) {
+    if (s.motion[i] == Motion::fixed) {  // untouched pose (bit for bit), no velocity
+      s.v[i].setZero();
+      s.omega[i].setZero();
+    } else if (!restart) {
+      s.q[i].normalize();
+    }
+  }
+  pose_shapes();
+
+  // Evaluation order: hydro first, then the scene's terms.
+  hydro_terms_.clear();
+  order_.clear();
+  if (water.enabled) {
+    auto b = std::make_unique<hydro::Buoyancy>(sys.shapes.get(), &sys.state, water, -g.z());
+    auto d = std::make_unique<hydro::Drag>(sys.shapes.get(), water, &sys.exposed_faces);
+    buoyancy_ = b.get();
+    drag_ = d.get();
+    hydro_terms_.push_back(std::move(b));
+    hydro_terms_.push_back(std::move(d));
+  }
+  for (auto& t : hydro_terms_) order_.push_back(t.get());
+  for (auto& t : sys.terms) order_.push_back(t.get());
+
+  std::vector<const ForceTerm*> cterms(order_.begin(), order_.end());
+  stable_ = estimate_stable_step(s, cterms);
+
+  prev_force_.assign(n, Vec3::Zero());
+  prev_torque_.assign(n, Vec3::Zero());
+
+  if (restart) {
+    if (restart->angular_momentum.size() != n)
+      throw InputError("checkpoint.angular_momentum", std::to_string(restart->angular_momentum.size()),
+                       "must hold one vector per particle (" + std::to_string(n) + ")");
+    time_ = restart->time;
+    step_ = restart->step;
+    dt_ = restart->dt;
+    ell_ = restart->angular_momentum;
+    work_in_ = restart->work_in;
+    if (drag_) drag_->set_history(restart->drag);
+    guard_.set_history(restart->guard_history);
+    last_good_ = GoodState{s, checkpoint()};
+    return;
+  }
+
+  if (params.dt_auto) {
+    if (!std::isfinite(stable_.dt_crit))
+      throw InputError("run.dt", "auto", "nothing in the scene limits the step (no stiffness); give dt in seconds");
+    dt_ = params.dt_safety * stable_.dt_crit;
+  } else {
+    dt_ = params.dt;
+    if (!(dt_ > 0.0) || !std::isfinite(dt_)) throw InputError("run.dt", num(dt_), "must be a positive number of seconds");
+    if (dt_ > stable_.dt_crit && !params.allow_unstable)
+      throw InputError("run.dt", num(dt_),
+                       "exceeds the estimated stable step dt_crit = " + num(stable_.dt_crit) + " s (limited by " +
+                           stable_.where + "); use dt <= " + num(stable_.dt_crit) + ", dt = \"auto\" (= " +
+                           num(params.dt_safety) + " x dt_crit) or run.allow_unstable = true");
+  }
+
+  time_ = 0.0;
+  step_ = 0;
+  work_in_ = 0.0;
+  ell_.assign(n, Vec3::Zero());
+  for (std::size_t i = 0; i < n; ++i)
+    if (s.is_free(i)) ell_[i] = l_from_omega(s.q[i], s.inertia[i], s.omega[i]);
+
+  evaluate_forces();  // F^0 with the given velocities as the lagged ones
+  if (!params.initial_velocity_half_step) {
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!s.is_free(i)) continue;
+      s.v[i] -= (0.5 * dt_ / s.mass[i]) * s.force[i];
+      ell_[i] -= (0.5 * dt_) * s.torque[i];
+      s.omega[i] = omega_from_l(s.q[i], s.inertia[i], ell_[i]);
+    }
+  }
+  if (guard_.params().enabled) run_guard();
+}
+
+void Simulation::pose_shapes() {
+  // geometry::PosedShapes::update, with a serial path for small systems.
+  const ParticleState& s = sys_->state;
+  geometry::PosedShapes& ps = *sys_->shapes;
+  const std::size_t n = s.size();
+  if (ps.world.size() != n) {
+    ps.world.resize(n);
+    ps.aabb.resize(n);
+  }
+#pragma omp parallel for schedule(static) if (n >= kParallelMin)
+  for (std::size_t i = 0; i < n; ++i) {
+    ps.body[s.shape[i]].transform_into(s.pose(i), ps.world[i]);
+    ps.aabb[i] = ps.world[i].aabb();
+  }
+}
+
+void Simulation::evaluate_forces() {
+  ParticleState& s = sys_->state;
+  const std::size_t n = s.size();
+  const Vec3 g = sys_->environment.gravity;
+#pragma omp parallel for schedule(static) if (n >= kParallelMin)
+  for (std::size_t i = 0; i < n; ++i) {
+    s.force[i] = s.is_free(i) ? Vec3(s.mass[i] * g) : Vec3::Zero();
+    s.torque[i].setZero();
+  }
+  const ForceContext ctx{time_, dt_, step_};
+  for (ForceTerm* t : order_) t->accumulate(ctx, s);
+}
+
+void Simulation::step() {
+  ParticleState& s = sys_->state;
+  const std::size_t n = s.size();
+  const double dt = dt_;
+  const int iters = params_.rotation_iterations;
+
+#pragma omp parallel for schedule(static) if (n >= kParallelMin)
+  for (std::size_t i = 0; i < n; ++i) {
+    switch (s.motion[i]) {
+      case Motion::free: {
+        s.v[i] += (dt / s.mass[i]) * s.force[i];
+        ell_[i] += dt * s.torque[i];
+        // omega^{n+1/2} = R^{n+1/2} J^-1 R^{n+1/2 T} l^{n+1/2}, R^{n+1/2} = exp(dt/2 omega^{n+1/2}) R^n by
+        // fixed-point passes from omega^{n-1/2}; each pass gains one order in dt.
+        Vec3 w = s.omega[i];
+        for (int k = 0; k < iters; ++k) w = omega_from_l(rotation_exp(0.5 * dt * w) * s.q[i], s.inertia[i], ell_[i]);
+        s.omega[i] = w;
+        s.x[i] += dt * s.v[i];
+        s.q[i] = (rotation_exp(dt * w) * s.q[i]).normalized();
+        break;
+      }
+      case Motion::kinematic:
+        prev_force_[i] = s.force[i];
+        prev_torque_[i] = s.torque[i];
+        s.x[i] += dt * s.v[i];
+        s.q[i] = (rotation_exp(dt * s.omega[i]) * s.q[i]).normalized();
+        break;
+      case Motion::fixed:
+        break;
+    }
+  }
+  time_ += dt;
+  ++step_;
+  pose_shapes();
+  evaluate_forces();
+
+  // Work done by the prescribed bodies over the step: minus the trapezoid of the reaction they receive.
+  double w_in = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (s.motion[i] != Motion::kinematic) continue;
+    w_in -= 0.5 * dt * ((prev_force_[i] + s.force[i]).dot(s.v[i]) + (prev_torque_[i] + s.torque[i]).dot(s.omega[i]));
+  }
+  work_in_ += w_in;
+
+  if (guard_.due(step_)) run_guard();
+}
+
+void Simulation::run_until(double t_end) {
+  while (time_ < t_end - 0.5 * dt_) step();
+}
+
+EnergyLedger Simulation::ledger() const {
+  const ParticleState& s = sys_->state;
+  EnergyLedger e;
+  e.work_in = work_in_;
+  const Vec3 g = sys_->environment.gravity;
+  double kin = 0.0, pot = 0.0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (!s.is_free(i)) continue;
+    const Vec3 vn = s.v[i] + (0.5 * dt_ / s.mass[i]) * s.force[i];
+    const Vec3 ln = ell_[i] + (0.5 * dt_) * s.torque[i];
+    kin += 0.5 * s.mass[i] * vn.squaredNorm() + 0.5 * ln.dot(omega_from_l(s.q[i], s.inertia[i], ln));
+    pot -= s.mass[i] * g.dot(s.x[i]);
+  }
+  e.kinetic = kin;
+  e.gravity_potential = pot;
+  for (const ForceTerm* t : order_) t->add_to_ledger(e);
+  return e;
+}
+
+Vec3 Simulation::velocity(std::size_t i) const {
+  const ParticleState& s = sys_->state;
+  switch (s.motion[i]) {
+    case Motion::free: return s.v[i] + (0.5 * dt_ / s.mass[i]) * s.force[i];
+    case Motion::kinematic: return s.v[i];
+    default: return Vec3::Zero();
+  }
+}
+
+Vec3 Simulation::angular_momentum(std::size_t i) const {
+  const ParticleState& s = sys_->state;
+  if (!s.is_free(i)) return Vec3::Zero();
+  return ell_[i] + (0.5 * dt_) * s.torque[i];
+}
+
+Vec3 Simulation::angular_velocity(std::size_t i) const {
+  const ParticleState& s = sys_->state;
+  switch (s.motion[i]) {
+    case Motion::free: return omega_from_l(s.q[i], s.inertia[i], angular_momentum(i));
+    case Motion::kinematic: return s.omega[i];
+    default: return Vec3::Zero();
+  }
+}
+
+void Simulation::run_guard() {
+  const ParticleState& s = sys_->state;
+  guard_.check(s, ledger(), time_, step_, dt_, stable_.dt_crit);
+  if (last_good_) {
+    last_good_->state = s;
+    last_good_->checkpoint = checkpoint();
+  } else {
+    last_good_ = GoodState{s, checkpoint()};
+  }
+}
+
+void Simulation::check() { run_guard(); }
+
+SimulationCheckpoint Simulation::checkpoint() const {
+  SimulationCheckpoint c;
+  c.time = time_;
+  c.step = step_;
+  c.dt = dt_;
+  c.angular_momentum = ell_;
+  c.work_in = work_in_;
+  if (drag_) c.drag = drag_->history();
+  c.guard_history = guard_.history();
+  return c;
+}
+
+}  // namespace ridgedem::integrate

@@ -1,0 +1,152 @@
+// ridgedem/integrate/simulation.hpp — explicit central-difference (leapfrog) integration of rigid bodies.
+//
+// Scheme (model.md §6; Belytschko et al. 2000 §6.2 for translation; rotation: spatial angular momentum with
+// an exponential-map quaternion update, cf. Omelyan 1998 Comput. Phys. 12, 97 and Simo & Wong 1991 IJNME 31):
+// between steps the state holds x^n, q^n, the half-step velocities v^{n−½}, omega^{n−½} (state.v/omega), the
+// spatial angular momentum l^{n−½} (integrator state) and the forces F^n, tau^n (state.force/torque) already
+// evaluated at x^n, q^n with the lagged velocities. step() then does, for free particles,
+//   v^{n+½} = v^{n−½} + dt F^n / m,                 x^{n+1} = x^n + dt v^{n+½},
+//   l^{n+½} = l^{n−½} + dt tau^n,
+//   omega^{n+½} = R^{n+½} J⁻¹ R^{n+½ T} l^{n+½},   R^{n+½} = exp(½ dt [omega^{n+½}]×) R^n   (fixed point,
+//                 `rotation_iterations` passes started from omega^{n−½}),
+//   q^{n+1} = exp(½ dt omega^{n+½}) ⊗ q^n  (unit quaternion of the rotation vector dt omega^{n+½}), renormalised;
+// kinematic particles move with their prescribed v, omega (the same exp-map update), fixed ones not at all;
+// then it re-poses the shapes and evaluates F^{n+1} (zero, gravity m g on free particles, then the terms in
+// order: buoyancy, drag (if water.enabled), then System::terms). Second order in dt for translation and for
+// torque-free rotation of an asymmetric body (verification/dynamics measures the order).
+//
+// Energies (ledger()) are at the current whole step t^n, from velocities synchronised to it:
+//   v^n = ½ (v^{n−½} + v^{n+½}) with v^{n+½} = v^{n−½} + dt F^n/m  (F^n is known, so this is exact),
+//   l^n = l^{n−½} + ½ dt tau^n,   omega^n = R^n J⁻¹ R^{nT} l^n,
+//   kinetic = Σ_free ½ m |v^n|² + ½ l^n · omega^n,   gravity_potential = Σ_free −m g·x^n.
+// work_in (kinematic bodies): over each step, −½ (F^n + F^{n+1}) · dt v − ½ (tau^n + tau^{n+1}) · dt omega
+// (the work done BY the prescribed body on the rest: the force it receives is the reaction). Force terms
+// should book their dissipation over [t^n, t^{n+1}] the same trapezoidal way for an O(dt²) balance.
+//
+// Initial velocities: by default state.v/omega given to the constructor are v^0, omega^0 (whole step) and are
+// shifted to v^{−½} = v^0 − ½ dt F^0/m, l^{−½} = l^0 − ½ dt tau^0 (F^0 evaluated with v^0 as the lagged
+// velocity); with initial_velocity_half_step they are taken as v^{−½}, omega^{−½}.
+//
+// Time step: dt_auto → dt = dt_safety × estimate (stable_step.hpp, at the initial state); a given dt above the
+// estimate throws InputError("run.dt", ...) naming both numbers unless allow_unstable.
+//
+// Restart: checkpoint() returns everything the integrator owns beyond the System (time, step, dt, l^{n−½},
+// work_in, drag history, guard history). Re-creating the System exactly (state arrays including force/torque,
+// which hold F^n) and calling the restart constructor continues bit-for-bit: it does NOT re-evaluate forces.
+// Force terms in System::terms with histories must be restored by the caller before that.
+//
+// Instability: every guard.interval steps (and in check()) the InstabilityGuard runs; each passed check
+// snapshots the state (last_good()); a failed one throws InstabilityError and the snapshot stays available.
+#pragma once
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "core/energy_ledger.hpp"
+#include "hydro/buoyancy.hpp"
+#include "hydro/drag.hpp"
+#include "integrate/instability_guard.hpp"
+#include "integrate/stable_step.hpp"
+#include "integrate/system.hpp"
+
+namespace ridgedem::integrate {
+
+struct SimulationParams {
+  double dt = 0.0;                  ///< [s]; ignored when dt_auto
+  bool dt_auto = false;             ///< dt = dt_safety × stable-step estimate
+  double dt_safety = 0.5;           ///< factor on the estimate for dt_auto
+  bool allow_unstable = false;      ///< accept a dt above the estimate
+  bool initial_velocity_half_step = false;  ///< state.v/omega already hold v^{−½}, omega^{−½}
+  int rotation_iterations = 3;      ///< fixed-point passes for R^{n+½} (>= 1; 2+ recommended)
+  GuardParams guard;
+};
+
+/// Integrator-owned state for exact restarts (the System holds the rest, including F^n in state.force).
+struct SimulationCheckpoint {
+  double time = 0.0;                   ///< t^n [s]
+  std::int64_t step = 0;               ///< n
+  double dt = 0.0;                     ///< [s]
+  std::vector<Vec3> angular_momentum;  ///< l^{n−½}, world frame, per particle [kg m^2 s^-1]
+  double work_in = 0.0;                ///< cumulative [J]
+  hydro::Drag::History drag;           ///< empty unless water.enabled
+  std::deque<InstabilityGuard::Record> guard_history;
+};
+
+/// A copy of the state at the last passed guard check.
+struct GoodState {
+  ParticleState state;
+  SimulationCheckpoint checkpoint;
+};
+
+class Simulation {
+ public:
+  /// Takes the system, chooses/validates dt, builds hydro terms, evaluates F^0 and sets the half-step velocities.
+  Simulation(System&& system, const SimulationParams& params);
+  /// Exact restart from a checkpoint: `system` must be the checkpointed System (state.force = F^n).
+  Simulation(System&& system, const SimulationParams& params, const SimulationCheckpoint& restart);
+
+  Simulation(Simulation&&) noexcept = default;
+  Simulation& operator=(Simulation&&) noexcept = default;
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  /// Advances one step t^n -> t^{n+1} (see file comment). Throws InstabilityError from the guard.
+  void step();
+  /// Steps until time() >= t_end − dt/2 (whole steps).
+  void run_until(double t_end);
+
+  double time() const { return time_; }
+  std::int64_t step_index() const { return step_; }
+  double dt() const { return dt_; }
+  const StableStep& stable_step() const { return stable_; }  ///< the estimate at construction
+
+  System& system() { return *sys_; }
+  const System& system() const { return *sys_; }
+
+  /// Energies at the current whole step t^n (see file comment). O(N); parallel-free, deterministic.
+  EnergyLedger ledger() const;
+  /// Velocities synchronised to the current whole step (free: as in the ledger; kinematic: prescribed).
+  Vec3 velocity(std::size_t i) const;
+  Vec3 angular_velocity(std::size_t i) const;
+  /// Spatial angular momentum at the current whole step, l^n [kg m^2 s^-1].
+  Vec3 angular_momentum(std::size_t i) const;
+
+  /// Runs the instability guard now (e.g. after the last step); throws InstabilityError.
+  void check();
+  /// The state at the last passed guard check (nullptr before the first).
+  const GoodState* last_good() const { return last_good_ ? &*last_good_ : nullptr; }
+
+  SimulationCheckpoint checkpoint() const;
+
+  /// The hydro terms built from environment.water (nullptr when water is disabled).
+  const hydro::Buoyancy* buoyancy() const { return buoyancy_; }
+  const hydro::Drag* drag() const { return drag_; }
+
+  /// Zeroes the accumulators and evaluates gravity + all terms at the current x, q, v, omega (F at t^n).
+  /// Exposed for tests; step() calls it. Updates histories of terms that keep them.
+  void evaluate_forces();
+
+ private:
+  void init(const SimulationParams& params, const SimulationCheckpoint* restart);
+  void run_guard();
+  void pose_shapes();
+
+  std::unique_ptr<System> sys_;
+  SimulationParams params_;
+  double dt_ = 0.0, time_ = 0.0;
+  std::int64_t step_ = 0;
+  StableStep stable_;
+  std::vector<Vec3> ell_;                     ///< l^{n−½}
+  std::vector<Vec3> prev_force_, prev_torque_;  ///< F^n of kinematic particles during a step
+  double work_in_ = 0.0;
+  std::vector<ForceTerm*> order_;             ///< evaluation order (hydro first, then System::terms)
+  std::vector<std::unique_ptr<ForceTerm>> hydro_terms_;
+  hydro::Buoyancy* buoyancy_ = nullptr;
+  hydro::Drag* drag_ = nullptr;
+  InstabilityGuard guard_;
+  std::optional<GoodState> last_good_;
+};
+
+}  // namespace ridgedem::integrate

@@ -1,0 +1,39 @@
+// ridgedem/io/case_reader.hpp — TOML case files -> scene::CaseSpec, through the case schema.
+//
+// The only code that knows the case-file format (toml++ stays inside io/). Every key is checked against
+// scene::case_schema(): unknown sections and keys (with a "did you mean" hint), wrong types, out-of-range
+// values, words not allowed and missing required keys are refused with an InputError naming the key path
+// ("body[1].density"), the offending value and what was expected. Overrides "--set section.key=value" are
+// applied to the parsed file before validation, so they pass the same checks.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "scene/case_spec.hpp"
+
+namespace ridgedem::io {
+
+/// Reads and validates a case file. `overrides` are "section.key=value" assignments; the value is TOML
+/// (a bare word that is not valid TOML is taken as a string: run.dt=auto). For arrays of tables use
+/// "body[1].density=900" (one table) or "body.density=900" (every [[body]] table).
+/// case.name defaults to the case file's folder name (or its stem if the file is not called case.toml).
+scene::CaseSpec read_case_file(const std::string& path, const std::vector<std::string>& overrides = {});
+
+/// Same, from text. `source` names it in messages; `base_dir` is where relative paths in the case point to;
+/// `default_name` fills an empty case.name.
+scene::CaseSpec read_case_text(const std::string& text, const std::string& source, const std::string& base_dir,
+                               const std::vector<std::string>& overrides = {}, const std::string& default_name = "");
+
+/// The fully resolved case as TOML: every key explicit (defaults included), in schema order, with units as
+/// comments. Reading it back gives the same CaseValues bit for bit (doubles in shortest round-trip form).
+std::string resolved_case_text(const scene::CaseValues& values);
+
+/// The first key whose resolved value differs between two cases ("" if none), ignoring the keys listed in
+/// `ignore` (as "section.key"). Used to check that a resumed run continues the same case.
+std::string first_difference(const scene::CaseValues& a, const scene::CaseValues& b,
+                             const std::vector<std::string>& ignore = {});
+
+/// Version string of the TOML library, e.g. "toml++ 3.3.0".
+std::string toml_library_version();
+
+}  // namespace ridgedem::io

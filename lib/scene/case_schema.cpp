@@ -1,0 +1,606 @@
+// ridgedem/scene/case_schema.cpp — the case schema table and its generic validation (see case_schema.hpp).
+// Defaults with a physical value cite their source: [P Table 2] = Muchow & Polojärvi 2024, Table 2.
+#include "scene/case_schema.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/error.hpp"
+
+namespace ridgedem::scene {
+
+const char* type_name(ValueType t) {
+  switch (t) {
+    case ValueType::number: return "number";
+    case ValueType::integer: return "integer";
+    case ValueType::string: return "string";
+    case ValueType::boolean: return "bool";
+    case ValueType::number_or_keyword: return "number or word";
+    case ValueType::vector: return "array";
+    case ValueType::matrix: return "array of arrays";
+  }
+  return "?";
+}
+
+std::string format_number(double x) {
+  if (std::isnan(x)) return "nan";
+  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+  char buf[64];
+  auto res = std::to_chars(buf, buf + sizeof buf, x);
+  std::string s(buf, res.ptr);
+  if (s.find_first_of(".e") == std::string::npos) s += ".0";
+  return s;
+}
+
+namespace {
+std::string quote(const std::string& s) {
+  std::string o = "\"";
+  for (char c : s) {
+    switch (c) {
+      case '"': o += "\\\""; break;
+      case '\\': o += "\\\\"; break;
+      case '\n': o += "\\n"; break;
+      case '\t': o += "\\t"; break;
+      case '\r': o += "\\r"; break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) {
+          char b[8];
+          std::snprintf(b, sizeof b, "\\u%04x", c);
+          o += b;
+        } else {
+          o += c;
+        }
+    }
+  }
+  return o + "\"";
+}
+
+std::string format_vector(const std::vector<double>& v) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + format_number(v[i]);
+  return s + "]";
+}
+}  // namespace
+
+std::string format_value(const Value& v) {
+  struct V {
+    std::string operator()(std::monostate) const { return "(missing)"; }
+    std::string operator()(double x) const { return format_number(x); }
+    std::string operator()(std::int64_t i) const { return std::to_string(i); }
+    std::string operator()(const std::string& s) const { return quote(s); }
+    std::string operator()(bool b) const { return b ? "true" : "false"; }
+    std::string operator()(const std::vector<double>& a) const { return format_vector(a); }
+    std::string operator()(const std::vector<std::vector<double>>& m) const {
+      std::string s = "[";
+      for (std::size_t i = 0; i < m.size(); ++i) s += (i ? ", " : "") + format_vector(m[i]);
+      return s + "]";
+    }
+  };
+  return std::visit(V{}, v);
+}
+
+std::string format_dim(const Dim& d) {
+  std::string s;
+  auto add = [&](const char* sym, int e) {
+    if (!e) return;
+    if (!s.empty()) s += " ";
+    s += sym;
+    if (e != 1) s += "^" + std::to_string(e);
+  };
+  add("M", d.M);
+  add("L", d.L);
+  add("T", d.T);
+  return s.empty() ? "1" : s;
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// KeyDef
+
+namespace {
+std::string range_text(const KeyDef& k) {
+  std::string s;
+  auto format_number = [&](double x) {
+    return k.type == ValueType::integer ? std::to_string(static_cast<long long>(x)) : scene::format_number(x);
+  };
+  if (k.min && k.max) {
+    s = std::string(k.min_exclusive ? "(" : "[") + format_number(*k.min) + ", " + format_number(*k.max) +
+        (k.max_exclusive ? ")" : "]");
+    return "in " + s;
+  }
+  if (k.min) return std::string(k.min_exclusive ? "> " : ">= ") + format_number(*k.min);
+  if (k.max) return std::string(k.max_exclusive ? "< " : "<= ") + format_number(*k.max);
+  return "";
+}
+
+std::string words(const std::vector<std::string>& w) {
+  std::string s;
+  for (std::size_t i = 0; i < w.size(); ++i) s += (i ? ", " : "") + quote(w[i]);
+  return s;
+}
+}  // namespace
+
+std::string KeyDef::expectation() const {
+  const std::string r = range_text(*this);
+  const std::string u = unit.empty() ? "" : " [" + unit + "]";
+  auto with_range = [&](std::string base) { return r.empty() ? base : base + " " + r; };
+  switch (type) {
+    case ValueType::number: return with_range("a number") + u;
+    case ValueType::integer: return with_range("an integer") + u;
+    case ValueType::boolean: return "true or false";
+    case ValueType::string:
+      if (!allowed.empty()) return allowed.size() == 1 ? quote(allowed[0]) : "one of " + words(allowed);
+      return "a string";
+    case ValueType::number_or_keyword: return words(allowed) + " or " + with_range("a number") + u;
+    case ValueType::vector: {
+      std::string base = length > 0 ? "an array of " + std::to_string(length) + " numbers"
+                                    : "an array of at least " + std::to_string(min_length) + " numbers";
+      return (r.empty() ? base : base + ", each " + r) + u;
+    }
+    case ValueType::matrix: {
+      std::string base = "an array of at least " + std::to_string(min_length) + " arrays of " +
+                         std::to_string(length) + " numbers";
+      return (r.empty() ? base : base + ", each " + r) + u;
+    }
+  }
+  return "?";
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// CaseValues
+
+const Value& CaseValues::at(const std::string& section, const std::string& key, std::size_t index) const {
+  auto s = sections.find(section);
+  if (s == sections.end() || index >= s->second.size())
+    throw std::out_of_range("case value " + section + "[" + std::to_string(index) + "] absent");
+  auto k = s->second[index].find(key);
+  if (k == s->second[index].end()) throw std::out_of_range("case value " + section + "." + key + " absent");
+  return k->second;
+}
+
+bool CaseValues::has(const std::string& section, const std::string& key, std::size_t index) const {
+  auto s = sections.find(section);
+  if (s == sections.end() || index >= s->second.size()) return false;
+  return s->second[index].count(key) > 0;
+}
+
+std::size_t CaseValues::count(const std::string& section) const {
+  auto s = sections.find(section);
+  return s == sections.end() ? 0 : s->second.size();
+}
+
+double CaseValues::number(const std::string& s, const std::string& k, std::size_t i) const {
+  const Value& v = at(s, k, i);
+  if (auto* d = std::get_if<double>(&v)) return *d;
+  if (auto* n = std::get_if<std::int64_t>(&v)) return static_cast<double>(*n);
+  throw std::invalid_argument("case value " + s + "." + k + " is not a number");
+}
+std::int64_t CaseValues::integer(const std::string& s, const std::string& k, std::size_t i) const {
+  return std::get<std::int64_t>(at(s, k, i));
+}
+const std::string& CaseValues::string(const std::string& s, const std::string& k, std::size_t i) const {
+  return std::get<std::string>(at(s, k, i));
+}
+bool CaseValues::boolean(const std::string& s, const std::string& k, std::size_t i) const {
+  return std::get<bool>(at(s, k, i));
+}
+const std::vector<double>& CaseValues::vector(const std::string& s, const std::string& k, std::size_t i) const {
+  return std::get<std::vector<double>>(at(s, k, i));
+}
+const std::vector<std::vector<double>>& CaseValues::matrix(const std::string& s, const std::string& k,
+                                                           std::size_t i) const {
+  return std::get<std::vector<std::vector<double>>>(at(s, k, i));
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// Schema
+
+Schema::Schema(std::vector<SectionDef> sections, std::vector<KeyDef> keys)
+    : sections_(std::move(sections)), keys_(std::move(keys)) {}
+
+const SectionDef* Schema::section(const std::string& name) const {
+  for (const auto& s : sections_)
+    if (s.name == name) return &s;
+  return nullptr;
+}
+
+const KeyDef* Schema::key(const std::string& section, const std::string& name) const {
+  for (const auto& k : keys_)
+    if (k.section == section && k.name == name) return &k;
+  return nullptr;
+}
+
+std::vector<const KeyDef*> Schema::keys_of(const std::string& section) const {
+  std::vector<const KeyDef*> out;
+  for (const auto& k : keys_)
+    if (k.section == section) out.push_back(&k);
+  return out;
+}
+
+namespace {
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j)
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+}  // namespace
+
+std::string Schema::suggest(const std::string& section, const std::string& name) const {
+  std::vector<std::string> candidates;
+  if (section.empty())
+    for (const auto& s : sections_) candidates.push_back(s.name);
+  else
+    for (const auto* k : keys_of(section)) candidates.push_back(k->name);
+  std::string best;
+  std::size_t best_d = 3;
+  for (const auto& c : candidates) {
+    std::size_t d = edit_distance(name, c);
+    if (d < best_d || (d == best_d && best.empty())) {
+      if (d < 3) { best = c; best_d = d; }
+    }
+    if (best.empty() && name.size() >= 3 && c.rfind(name, 0) == 0) best = c;
+  }
+  return best;
+}
+
+std::string Schema::display_path(const std::string& section, std::size_t index, const std::string& key) const {
+  const SectionDef* s = this->section(section);
+  std::string p = section;
+  if (s && s->array) p += "[" + std::to_string(index) + "]";
+  if (!key.empty()) p += "." + key;
+  return p;
+}
+
+namespace {
+bool in_range(const KeyDef& k, double x) {
+  if (!std::isfinite(x)) return false;
+  if (k.min && (k.min_exclusive ? !(x > *k.min) : !(x >= *k.min))) return false;
+  if (k.max && (k.max_exclusive ? !(x < *k.max) : !(x <= *k.max))) return false;
+  return true;
+}
+
+void check_value(const KeyDef& k, const std::string& path, const Value& v) {
+  auto fail = [&]() { throw InputError(path, format_value(v), "expected " + k.expectation()); };
+  switch (k.type) {
+    case ValueType::number:
+      if (auto* d = std::get_if<double>(&v)) { if (!in_range(k, *d)) fail(); } else fail();
+      break;
+    case ValueType::integer:
+      if (auto* n = std::get_if<std::int64_t>(&v)) { if (!in_range(k, static_cast<double>(*n))) fail(); } else fail();
+      break;
+    case ValueType::boolean:
+      if (!std::holds_alternative<bool>(v)) fail();
+      break;
+    case ValueType::string:
+      if (auto* s = std::get_if<std::string>(&v)) {
+        if (!k.allowed.empty() && std::find(k.allowed.begin(), k.allowed.end(), *s) == k.allowed.end()) fail();
+      } else {
+        fail();
+      }
+      break;
+    case ValueType::number_or_keyword:
+      if (auto* s = std::get_if<std::string>(&v)) {
+        if (std::find(k.allowed.begin(), k.allowed.end(), *s) == k.allowed.end()) fail();
+      } else if (auto* d = std::get_if<double>(&v)) {
+        if (!in_range(k, *d)) fail();
+      } else {
+        fail();
+      }
+      break;
+    case ValueType::vector:
+      if (auto* a = std::get_if<std::vector<double>>(&v)) {
+        if (k.length > 0 && static_cast<int>(a->size()) != k.length) fail();
+        if (static_cast<int>(a->size()) < k.min_length) fail();
+        for (double x : *a)
+          if (!in_range(k, x)) fail();
+      } else {
+        fail();
+      }
+      break;
+    case ValueType::matrix:
+      if (auto* m = std::get_if<std::vector<std::vector<double>>>(&v)) {
+        if (static_cast<int>(m->size()) < k.min_length) fail();
+        for (const auto& row : *m) {
+          if (k.length > 0 && static_cast<int>(row.size()) != k.length) fail();
+          for (double x : row)
+            if (!in_range(k, x)) fail();
+        }
+      } else {
+        fail();
+      }
+      break;
+  }
+}
+}  // namespace
+
+void Schema::resolve(CaseValues& values) const {
+  for (const auto& [name, tables] : values.sections) {
+    if (!section(name)) {
+      std::string hint = suggest("", name);
+      throw InputError(name, "[" + name + "]", "unknown section" + (hint.empty() ? "" : " (did you mean [" + hint + "]?)"));
+    }
+  }
+  for (const auto& sec : sections_) {
+    auto& tables = values.sections[sec.name];
+    if (!sec.array) {
+      if (tables.empty()) tables.emplace_back();
+      if (tables.size() > 1) throw InputError(sec.name, "[[" + sec.name + "]]", "expected a single [" + sec.name + "] table");
+    } else if (static_cast<int>(tables.size()) < sec.min_count) {
+      throw InputError(sec.name, "(none)", "at least " + std::to_string(sec.min_count) + " [[" + sec.name +
+                                               "]] table" + (sec.min_count > 1 ? "s are" : " is") + " required");
+    }
+    const auto defs = keys_of(sec.name);
+    for (std::size_t ti = 0; ti < tables.size(); ++ti) {
+      TableValues& t = tables[ti];
+      for (const auto& [kname, val] : t) {
+        if (!key(sec.name, kname)) {
+          std::string hint = suggest(sec.name, kname);
+          throw InputError(display_path(sec.name, ti, kname), format_value(val),
+                           "unknown key" + (hint.empty() ? "" : " (did you mean " + sec.name + "." + hint + "?)"));
+        }
+      }
+      for (const KeyDef* k : defs) {
+        const std::string path = display_path(sec.name, ti, k->name);
+        bool applies = true;
+        if (!k->when_key.empty()) {
+          auto c = t.find(k->when_key);
+          applies = c != t.end() && std::holds_alternative<std::string>(c->second) &&
+                    std::get<std::string>(c->second) == k->when_value;
+        }
+        auto it = t.find(k->name);
+        if (!applies) {
+          if (it != t.end())
+            throw InputError(path, format_value(it->second),
+                             "only used when " + sec.name + "." + k->when_key + " = " + quote(k->when_value));
+          continue;
+        }
+        if (it == t.end()) {
+          if (!std::holds_alternative<std::monostate>(k->default_value)) {
+            t[k->name] = k->default_value;
+          } else if (k->required) {
+            throw InputError(path, "(missing)", "required: " + k->expectation());
+          }
+          continue;
+        }
+        check_value(*k, path, it->second);
+      }
+    }
+  }
+}
+
+std::string Schema::markdown() const {
+  std::ostringstream o;
+  auto esc = [](std::string s) {
+    std::string r;
+    for (char c : s) r += (c == '|') ? std::string("\\|") : std::string(1, c);
+    return r;
+  };
+  for (const auto& sec : sections_) {
+    o << "### " << (sec.array ? "[[" + sec.name + "]]" : "[" + sec.name + "]") << "\n\n" << sec.doc << "\n\n";
+    o << "| key | type | default | allowed / range | unit | dimension | description |\n";
+    o << "|---|---|---|---|---|---|---|\n";
+    for (const KeyDef* k : keys_of(sec.name)) {
+      std::string def = std::holds_alternative<std::monostate>(k->default_value)
+                            ? (k->required ? "**required**" : "(none)")
+                            : "`" + format_value(k->default_value) + "`";
+      std::string allowed;
+      if (!k->allowed.empty()) allowed = words(k->allowed);
+      std::string r = range_text(*k);
+      if (!r.empty()) allowed += (allowed.empty() ? "" : "; ") + r;
+      if (k->type == ValueType::vector && k->length > 0) allowed += (allowed.empty() ? "" : "; ") + std::to_string(k->length) + " entries";
+      if (k->type == ValueType::matrix)
+        allowed += (allowed.empty() ? "" : "; ") + std::string("≥ ") + std::to_string(k->min_length) + " rows of " +
+                   std::to_string(k->length);
+      std::string doc = k->doc;
+      if (!k->when_key.empty()) doc = "(only when `" + k->when_key + " = \"" + k->when_value + "\"`) " + doc;
+      std::string dim = format_dim(k->dim) + (k->scaled ? "" : " (not scaled)");
+      o << "| `" << k->name << "` | " << type_name(k->type) << " | " << esc(def) << " | " << esc(allowed) << " | "
+        << (k->unit.empty() ? "–" : k->unit) << " | " << dim << " | " << esc(doc) << " |\n";
+    }
+    o << "\n";
+  }
+  return o.str();
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// The ridgedem case schema
+
+namespace {
+constexpr Dim kNone{0, 0, 0};
+constexpr Dim kLength{0, 1, 0};
+constexpr Dim kTime{0, 0, 1};
+constexpr Dim kVelocity{0, 1, -1};
+constexpr Dim kRate{0, 0, -1};
+constexpr Dim kAcceleration{0, 1, -2};
+constexpr Dim kDensity{1, -3, 0};
+
+KeyDef number(std::string sec, std::string name, Value def, std::string unit, Dim dim, std::string doc) {
+  KeyDef k;
+  k.section = std::move(sec);
+  k.name = std::move(name);
+  k.type = ValueType::number;
+  k.default_value = std::move(def);
+  k.required = std::holds_alternative<std::monostate>(k.default_value);
+  k.unit = std::move(unit);
+  k.dim = dim;
+  k.doc = std::move(doc);
+  return k;
+}
+KeyDef typed(ValueType t, std::string sec, std::string name, Value def, std::string doc) {
+  KeyDef k = number(std::move(sec), std::move(name), std::move(def), "", kNone, std::move(doc));
+  k.type = t;
+  return k;
+}
+KeyDef& positive(KeyDef& k) { k.min = 0.0; k.min_exclusive = true; return k; }
+KeyDef& nonneg(KeyDef& k) { k.min = 0.0; return k; }
+KeyDef unscaled(KeyDef k) { k.scaled = false; return k; }
+KeyDef when(KeyDef k, std::string key, std::string value) {
+  k.when_key = std::move(key);
+  k.when_value = std::move(value);
+  return k;
+}
+KeyDef vec3(std::string sec, std::string name, std::vector<double> def, std::string unit, Dim dim, std::string doc) {
+  KeyDef k = number(std::move(sec), std::move(name), Value{std::move(def)}, std::move(unit), dim, std::move(doc));
+  k.type = ValueType::vector;
+  k.length = 3;
+  return k;
+}
+
+Schema make_schema() {
+  std::vector<SectionDef> sections = {
+      {"case", false, 0, "What the case is: labels copied into the result's /meta."},
+      {"run", false, 0, "Time stepping: step, duration, reproducibility."},
+      {"water", false, 0,
+       "Still water with a flat surface at z = level: buoyancy (clip at the surface) and quadratic face drag "
+       "(model.md §5)."},
+      {"gravity", false, 0, "Uniform gravity g·direction acting at every centroid."},
+      {"body", true, 1,
+       "One rigid convex body per table. Its mass and inertia follow from the shape and density (exact polyhedral "
+       "mass properties); the body frame is its principal frame at the centroid."},
+      {"output", false, 0, "What is written to the result file, and when checkpoints are written."},
+  };
+
+  std::vector<KeyDef> k;
+  // [case]
+  k.push_back(unscaled(typed(ValueType::string, "case", "name", std::string(""), "case name; empty = the case file's folder name")));
+  k.push_back(unscaled(typed(ValueType::string, "case", "description", std::string(""), "free text")));
+  k.push_back(unscaled(typed(ValueType::string, "case", "set", std::string(""), "parameter-set label, e.g. \"S1\"")));
+  {
+    KeyDef l = number("case", "lambda", 1.0, "", kNone,
+                      "Cauchy–Froude scale factor this case represents (label only; 1 = not scaled)");
+    k.push_back(unscaled(positive(l)));
+  }
+
+  // [run]
+  {
+    KeyDef dt = number("run", "dt", std::string("auto"), "s", kTime,
+                       "time step; \"auto\" = dt_safety × the stable-step estimate");
+    dt.type = ValueType::number_or_keyword;
+    dt.allowed = {"auto"};
+    k.push_back(positive(dt));
+    KeyDef sf = number("run", "dt_safety", 0.5, "", kNone,
+                       "fraction of the stable-step estimate used by dt = \"auto\"");
+    sf.min = 0.0;
+    sf.min_exclusive = true;
+    sf.max = 1.0;
+    k.push_back(sf);
+    k.push_back(typed(ValueType::boolean, "run", "allow_unstable", false,
+                      "run even if dt exceeds the stable-step estimate (otherwise the case is refused)"));
+    KeyDef d = number("run", "duration", Value{}, "s", kTime, "simulated time to run");
+    k.push_back(positive(d));
+    KeyDef seed = typed(ValueType::integer, "run", "seed", std::int64_t{0}, "seed of every random choice of the set-up");
+    k.push_back(unscaled(nonneg(seed)));
+    KeyDef th = typed(ValueType::integer, "run", "threads", std::int64_t{0},
+                      "OpenMP threads; 0 = OMP_NUM_THREADS or all cores (the command line's --threads wins). "
+                      "Results are bit-identical for the same thread count");
+    th.max = 4096;
+    k.push_back(unscaled(nonneg(th)));
+  }
+
+  // [water]
+  k.push_back(typed(ValueType::boolean, "water", "enabled", true, "false = no water (no buoyancy, no drag)"));
+  {
+    KeyDef rho = number("water", "density", 1000.0, "kg m^-3", kDensity, "water density ρ_w [P Table 2]");
+    k.push_back(positive(rho));
+    k.push_back(number("water", "level", 0.0, "m", kLength, "height of the still-water surface"));
+    KeyDef cd = number("water", "drag_coefficient", 1.0, "", kNone, "quadratic drag coefficient C_d [P Table 2]");
+    k.push_back(nonneg(cd));
+  }
+
+  // [gravity]
+  {
+    KeyDef g = number("gravity", "g", 9.81, "m s^-2", kAcceleration, "magnitude of gravity [P Table 2]");
+    k.push_back(nonneg(g));
+    k.push_back(vec3("gravity", "direction", {0.0, 0.0, -1.0}, "", kNone,
+                     "direction of gravity (normalised; must be non-zero); the water surface stays normal to z"));
+  }
+
+  // [[body]]
+  {
+    k.push_back(unscaled(typed(ValueType::string, "body", "name", std::string(""), "label used in messages")));
+    KeyDef shape = typed(ValueType::string, "body", "shape", Value{}, "shape kind");
+    shape.required = true;
+    shape.allowed = {"box", "prism", "obj"};
+    k.push_back(unscaled(shape));
+    KeyDef size = vec3("body", "size", {}, "m", kLength, "box edge lengths along the body's x, y, z");
+    size.default_value = {};
+    size.required = true;
+    k.push_back(when(positive(size), "shape", "box"));
+    KeyDef poly = number("body", "polygon", Value{}, "m", kLength,
+                         "prism cross-section: convex polygon [[x, y], ...], counter-clockwise, in the xy plane");
+    poly.type = ValueType::matrix;
+    poly.length = 2;
+    poly.min_length = 3;
+    k.push_back(when(poly, "shape", "prism"));
+    KeyDef th = number("body", "thickness", Value{}, "m", kLength, "prism height, extruded from z = -t/2 to t/2");
+    k.push_back(when(positive(th), "shape", "prism"));
+    KeyDef of = typed(ValueType::string, "body", "obj_file", Value{},
+                      "Wavefront OBJ file (path relative to the case file)");
+    of.required = true;
+    k.push_back(when(unscaled(of), "shape", "obj"));
+    k.push_back(when(unscaled(typed(ValueType::string, "body", "obj_object", std::string(""),
+                                    "object (o/g name) in the OBJ file; empty = the file's only object")),
+                     "shape", "obj"));
+    KeyDef anchor = typed(ValueType::string, "body", "anchor", std::string("centroid"),
+                          "what `position` places: \"centroid\" = the body's centroid; \"origin\" = the origin of "
+                          "the shape's own coordinates (box centre, prism polygon origin at mid-height, OBJ origin)");
+    anchor.allowed = {"centroid", "origin"};
+    k.push_back(unscaled(anchor));
+    k.push_back(vec3("body", "position", {0.0, 0.0, 0.0}, "m", kLength, "world position of the anchor point"));
+    k.push_back(vec3("body", "orientation_axis", {0.0, 0.0, 1.0}, "", kNone,
+                     "axis-angle orientation: rotation axis (normalised; non-zero), applied about the anchor point"));
+    k.push_back(number("body", "orientation_angle", 0.0, "deg", kNone,
+                       "axis-angle orientation: rotation angle (right-handed about orientation_axis), degrees"));
+    k.push_back(vec3("body", "velocity", {0.0, 0.0, 0.0}, "m s^-1", kVelocity,
+                     "initial centroid velocity; for motion = \"kinematic\" the prescribed constant velocity"));
+    k.push_back(vec3("body", "angular_velocity", {0.0, 0.0, 0.0}, "rad s^-1", kRate,
+                     "initial angular velocity (world frame); prescribed for \"kinematic\""));
+    KeyDef rho = number("body", "density", 930.0, "kg m^-3", kDensity, "density ρ_i [P Table 2]");
+    k.push_back(positive(rho));
+    KeyDef motion = typed(ValueType::string, "body", "motion", std::string("free"),
+                          "\"free\" = integrated; \"fixed\" = never moves; \"kinematic\" = moves with its prescribed "
+                          "velocity and angular velocity");
+    motion.allowed = {"free", "fixed", "kinematic"};
+    k.push_back(unscaled(motion));
+  }
+
+  // [output]
+  {
+    KeyDef si = number("output", "series_interval", 0.01, "s", kTime,
+                       "interval of the scalar series (energies, counts); 0 = every step");
+    k.push_back(nonneg(si));
+    KeyDef sn = number("output", "snapshot_interval", 0.1, "s", kTime,
+                       "interval of snapshots (pose and velocity of every body); 0 = only the first and last state");
+    k.push_back(nonneg(sn));
+    KeyDef ce = typed(ValueType::integer, "output", "checkpoint_every", std::int64_t{0},
+                      "write a checkpoint every this many STEPS; 0 = off");
+    ce.unit = "steps";
+    k.push_back(unscaled(nonneg(ce)));
+    KeyDef cw = number("output", "checkpoint_wall_interval", 1800.0, "s", kTime,
+                       "also write a checkpoint every this many WALL-CLOCK seconds; 0 = off");
+    k.push_back(unscaled(nonneg(cw)));
+    k.push_back(unscaled(typed(ValueType::string, "output", "checkpoint_file", std::string(""),
+                               "checkpoint path; empty = RESULT.checkpoint.h5 beside the result")));
+    k.push_back(typed(ValueType::boolean, "output", "xdmf", true,
+                      "write RESULT.xdmf beside the result so ParaView shows the bodies over time"));
+    k.push_back(typed(ValueType::boolean, "output", "vertices", true,
+                      "store world vertex positions in every snapshot (needed by the XDMF file)"));
+  }
+  return Schema(std::move(sections), std::move(k));
+}
+}  // namespace
+
+const Schema& case_schema() {
+  static const Schema s = make_schema();
+  return s;
+}
+
+}  // namespace ridgedem::scene

@@ -1,0 +1,89 @@
+// ridgedem/scene/case_spec.hpp — a case as plain data (no file-format types): what to simulate and output.
+// Built from the schema-resolved CaseValues (case_schema.hpp); io/case_reader.hpp produces those from TOML.
+// The generic `values` stay attached so that later sections can be read without new conversion code.
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/particle_state.hpp"
+#include "core/types.hpp"
+#include "scene/case_schema.hpp"
+
+namespace ridgedem::scene {
+
+struct CaseInfo {
+  std::string name, description, set;
+  double lambda = 1.0;
+};
+
+struct RunSpec {
+  std::optional<double> dt;  ///< [s]; nullopt = "auto"
+  double dt_safety = 0.5;
+  bool allow_unstable = false;
+  double duration = 0.0;     ///< [s]
+  std::uint64_t seed = 0;
+  int threads = 0;           ///< 0 = OpenMP default
+};
+
+struct WaterSpec {
+  bool enabled = true;
+  double density = 1000.0;          ///< [kg m^-3]
+  double level = 0.0;               ///< [m]
+  double drag_coefficient = 1.0;
+};
+
+struct GravitySpec {
+  double g = 9.81;                  ///< [m s^-2]
+  Vec3 direction{0.0, 0.0, -1.0};   ///< unit vector
+  Vec3 vector() const { return g * direction; }
+};
+
+enum class ShapeKind : std::uint8_t { box, prism, obj };
+
+struct BodySpec {
+  std::string name;                 ///< label ("body[i]" if the case gave none)
+  ShapeKind shape = ShapeKind::box;
+  Vec3 size = Vec3::Zero();         ///< box edge lengths [m]
+  std::vector<Vec2> polygon;        ///< prism cross-section, counter-clockwise [m]
+  double thickness = 0.0;           ///< prism height [m]
+  std::string obj_file;             ///< absolute or relative to CaseSpec::base_dir
+  std::string obj_object;
+  bool anchor_centroid = true;      ///< position places the centroid (else the shape's own origin)
+  Vec3 position = Vec3::Zero();     ///< [m]
+  Quat orientation = Quat::Identity();  ///< from orientation_axis / orientation_angle
+  Vec3 velocity = Vec3::Zero();     ///< [m s^-1]
+  Vec3 angular_velocity = Vec3::Zero();  ///< [rad s^-1], world frame
+  double density = 930.0;           ///< [kg m^-3]
+  Motion motion = Motion::free;
+};
+
+struct OutputSpec {
+  double series_interval = 0.01;    ///< [s]; 0 = every step
+  double snapshot_interval = 0.1;   ///< [s]; 0 = first and last only
+  std::int64_t checkpoint_every = 0;        ///< [steps]; 0 = off
+  double checkpoint_wall_interval = 1800.0; ///< wall-clock [s]; 0 = off
+  std::string checkpoint_file;      ///< "" = default next to the result
+  bool xdmf = true;
+  bool vertices = true;
+};
+
+struct CaseSpec {
+  CaseInfo info;
+  RunSpec run;
+  WaterSpec water;
+  GravitySpec gravity;
+  std::vector<BodySpec> bodies;
+  OutputSpec output;
+
+  CaseValues values;       ///< every resolved value (defaults included)
+  std::string base_dir;    ///< folder of the case file (relative paths inside the case refer to it)
+  std::string source;      ///< case file path or "<string>"
+};
+
+/// Converts resolved values (Schema::resolve already applied) into the typed spec and applies the cross-key
+/// checks that the schema cannot express (non-zero axes and directions, xdmf needs vertices). Throws InputError.
+CaseSpec case_spec_from_values(CaseValues values, std::string base_dir, std::string source);
+
+}  // namespace ridgedem::scene

@@ -1,0 +1,77 @@
+// ridgedem/scene/ridge_probe.cpp
+#include "scene/ridge_probe.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace ridgedem::scene {
+
+RidgeProbe::RidgeProbe(const RidgingScene& scene, double bin, double band) : scene_(scene) {
+  const auto& p = scene.params;
+  bin_ = bin > 0.0 ? bin : 0.5 * p.cell_size;
+  band_ = band > 0.0 ? band : 0.5 * p.cell_size;
+  x0_ = scene.rigid_front_x - 0.5 * p.floe_length;
+  x1_ = scene.rigid_front_x + p.rigid_length;
+  nbins_ = std::max(1, static_cast<int>(std::ceil((x1_ - x0_) / bin_)));
+}
+
+double RidgeProbe::pusher_force(const ParticleState& s) const {
+  double f = 0.0;
+  for (std::int32_t id : scene_.pusher) f -= s.force[id].x();
+  return f;
+}
+
+RidgeProfile RidgeProbe::profile(const ParticleState& s, const geometry::PosedShapes& shapes, double time) const {
+  const auto& p = scene_.params;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  RidgeProfile r;
+  r.delta = delta(time);
+  r.x.resize(nbins_);
+  for (int b = 0; b < nbins_; ++b) r.x[b] = x0_ + (b + 0.5) * bin_;
+  for (int l = 0; l < 3; ++l) {
+    r.line_y[l] = p.floe_width * (l + 1) / 4.0;
+    r.top[l].assign(nbins_, nan);
+    r.bottom[l].assign(nbins_, nan);
+  }
+  for (std::int32_t id : scene_.floe) {
+    const auto& bb = shapes.aabb[id];
+    const int b0 = std::max(0, static_cast<int>(std::floor((bb.lo.x() - x0_) / bin_)));
+    const int b1 = std::min(nbins_ - 1, static_cast<int>(std::floor((bb.hi.x() - x0_) / bin_)));
+    if (b1 < b0) continue;
+    for (int l = 0; l < 3; ++l) {
+      if (bb.hi.y() < r.line_y[l] - band_ || bb.lo.y() > r.line_y[l] + band_) continue;
+      for (int b = b0; b <= b1; ++b) {
+        double& t = r.top[l][b];
+        double& u = r.bottom[l][b];
+        t = std::isnan(t) ? bb.hi.z() : std::max(t, bb.hi.z());
+        u = std::isnan(u) ? bb.lo.z() : std::min(u, bb.lo.z());
+      }
+    }
+  }
+  // Remove the rigid floe's thickness where it lies above the bin (its bottom front corner onward; the ramp is
+  // interpolated linearly between the top and bottom front corners).
+  double first = std::numeric_limits<double>::infinity(), last = -first;
+  const double tr = p.rigid_thickness;
+  for (int b = 0; b < nbins_; ++b) {
+    const double xc = r.x[b];
+    double cover = 0.0;  // thickness of rigid floe above this x
+    if (xc >= scene_.rigid_bottom_front_x) cover = tr;
+    else if (xc > scene_.rigid_front_x)
+      cover = tr * (xc - scene_.rigid_front_x) / (scene_.rigid_bottom_front_x - scene_.rigid_front_x);
+    for (int l = 0; l < 3; ++l) {
+      double& u = r.bottom[l][b];
+      if (std::isnan(u)) continue;
+      u += cover;
+      const double depth = p.water_level - u;
+      r.D = std::max(r.D, depth);
+      if (depth > 2.0 * p.h) {
+        first = std::min(first, xc - 0.5 * bin_);
+        last = std::max(last, xc + 0.5 * bin_);
+      }
+    }
+  }
+  r.W = last > first ? last - first : 0.0;
+  return r;
+}
+
+}  // namespace ridgedem::scene

@@ -1,0 +1,99 @@
+// ridgedem/scene/scene_builder.cpp — CaseSpec -> integrate::System (see scene_builder.hpp).
+#include "scene/scene_builder.hpp"
+
+#include <filesystem>
+
+#include "core/error.hpp"
+#include "geometry/mass_properties.hpp"
+#include "geometry/obj_import.hpp"
+
+namespace ridgedem::scene {
+namespace {
+
+geometry::ConvexPolyhedron input_shape(const CaseSpec& spec, const BodySpec& b, std::size_t i) {
+  const Schema& schema = case_schema();
+  switch (b.shape) {
+    case ShapeKind::box: return geometry::ConvexPolyhedron::box(0.5 * b.size);
+    case ShapeKind::prism: return geometry::ConvexPolyhedron::prism(b.polygon, -0.5 * b.thickness, 0.5 * b.thickness);
+    case ShapeKind::obj: {
+      namespace fs = std::filesystem;
+      fs::path p(b.obj_file);
+      if (p.is_relative() && !spec.base_dir.empty()) p = fs::path(spec.base_dir) / p;
+      const std::string key = schema.display_path("body", i, "obj_file");
+      if (!fs::exists(p)) throw InputError(key, "\"" + b.obj_file + "\"", "file not found (looked for " + p.string() + ")");
+      auto objects = geometry::import_obj_file(p.string());
+      if (objects.empty()) throw InputError(key, "\"" + b.obj_file + "\"", "the file holds no object");
+      if (b.obj_object.empty()) {
+        if (objects.size() != 1) {
+          std::string names;
+          for (const auto& o : objects) names += (names.empty() ? "" : ", ") + o.name;
+          throw InputError(schema.display_path("body", i, "obj_object"), "\"\"",
+                           "the file holds " + std::to_string(objects.size()) + " objects; name one of: " + names);
+        }
+        return objects[0].shape;
+      }
+      for (const auto& o : objects)
+        if (o.name == b.obj_object) return o.shape;
+      std::string names;
+      for (const auto& o : objects) names += (names.empty() ? "" : ", ") + o.name;
+      throw InputError(schema.display_path("body", i, "obj_object"), "\"" + b.obj_object + "\"",
+                       "no such object in " + b.obj_file + " (it holds: " + names + ")");
+    }
+  }
+  throw GeometryError("unknown shape kind");
+}
+
+}  // namespace
+
+BuiltScene build_scene(const CaseSpec& spec) {
+  const Schema& schema = case_schema();
+  BuiltScene out;
+  integrate::System& sys = out.system;
+  sys.environment.gravity = spec.gravity.vector();
+  sys.environment.water.enabled = spec.water.enabled;
+  sys.environment.water.rho_w = spec.water.density;
+  sys.environment.water.level = spec.water.level;
+  sys.environment.water.drag_coefficient = spec.water.drag_coefficient;
+
+  for (std::size_t i = 0; i < spec.bodies.size(); ++i) {
+    const BodySpec& b = spec.bodies[i];
+    if (b.motion == Motion::fixed && (b.velocity != Vec3::Zero() || b.angular_velocity != Vec3::Zero()))
+      throw InputError(schema.display_path("body", i, "velocity"),
+                       format_value(std::vector<double>{b.velocity.x(), b.velocity.y(), b.velocity.z()}),
+                       "a body with motion = \"fixed\" cannot move; use motion = \"kinematic\" for a prescribed motion");
+    const geometry::ConvexPolyhedron shape = input_shape(spec, b, i);
+    const geometry::PrincipalForm pf = geometry::principal_form(shape);
+    const Vec3 anchor = b.anchor_centroid ? pf.pose.x : Vec3::Zero();
+    const Vec3 x = b.position + b.orientation * (pf.pose.x - anchor);
+    const Quat q = (b.orientation * pf.pose.q).normalized();
+    const double mass = b.density * pf.mass.volume;
+    const Vec3 inertia = b.density * pf.mass.principal_moments;
+    const std::int32_t sid = sys.add_shape(pf.body);
+    const std::int32_t id = sys.state.add(x, q, mass, inertia, sid, b.motion);
+    sys.state.v[id] = b.velocity;
+    sys.state.omega[id] = b.angular_velocity;
+
+    BodyInfo info;
+    info.name = b.name;
+    info.volume = pf.mass.volume;
+    info.mass = mass;
+    const geometry::Aabb box = pf.body.transformed(Pose{x, q}).aabb();
+    info.bottom = box.lo.z();
+    info.top = box.hi.z();
+    info.height = box.hi.z() - box.lo.z();
+    info.draft_estimate = spec.water.enabled ? b.density / spec.water.density * info.height : 0.0;
+    out.bodies.push_back(info);
+  }
+  return out;
+}
+
+integrate::SimulationParams simulation_params(const CaseSpec& spec) {
+  integrate::SimulationParams p;
+  p.dt_auto = !spec.run.dt.has_value();
+  p.dt = spec.run.dt.value_or(0.0);
+  p.dt_safety = spec.run.dt_safety;
+  p.allow_unstable = spec.run.allow_unstable;
+  return p;
+}
+
+}  // namespace ridgedem::scene

@@ -1,0 +1,15 @@
+# Rung `analysis`: one executable per test file (test_<x>.cpp -> test_analysis_<x>), all labelled `analysis`.
+# test_result_reader needs io (HDF5) and is added only when the io module exists.
+file(GLOB _tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(t ${_tests})
+  get_filename_component(stem ${t} NAME_WE)
+  string(REPLACE "test_" "" stem ${stem})
+  if(stem STREQUAL "result_reader")
+    if(TARGET ridgedem_io)
+      ridgedem_rung(NAME test_analysis_${stem} LABEL analysis SOURCES ${t} DEPS analysis io LIBS ${HDF5_C_LIBRARIES})
+      target_include_directories(test_analysis_${stem} PRIVATE ${HDF5_C_INCLUDE_DIRS})
+    endif()
+  else()
+    ridgedem_rung(NAME test_analysis_${stem} LABEL analysis SOURCES ${t} DEPS analysis)
+  endif()
+endforeach()

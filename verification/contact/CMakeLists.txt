@@ -1,0 +1,25 @@
+# Rung `contact`: one executable per test file (test_<x>.cpp -> test_contact_<x>), all labelled `contact`.
+# A test that needs the narrow phase says "// needs: overlap" and one that needs the integrator
+# "// needs: integrate" in its first lines; it is only built once lib/geometry/overlap.cpp respectively the
+# integrate module exist (other helpers' work in progress), so this file is valid at all times.
+file(GLOB _tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(t ${_tests})
+  get_filename_component(stem ${t} NAME_WE)
+  string(REPLACE "test_" "" stem ${stem})
+  file(STRINGS ${t} _needs REGEX "^// needs:")
+  set(_deps contact)
+  set(_skip FALSE)
+  if(_needs MATCHES "overlap" AND NOT EXISTS ${PROJECT_SOURCE_DIR}/lib/geometry/overlap.cpp)
+    set(_skip TRUE)
+  endif()
+  if(_needs MATCHES "integrate")
+    if(TARGET ridgedem_integrate)
+      list(APPEND _deps integrate)
+    else()
+      set(_skip TRUE)
+    endif()
+  endif()
+  if(NOT _skip)
+    ridgedem_rung(NAME test_contact_${stem} LABEL contact SOURCES ${t} DEPS ${_deps})
+  endif()
+endforeach()

@@ -1,0 +1,66 @@
+// needs: overlap integrate
+// Rung `contact` — the 512-cell Voronoi box (the benchmark scene, /work/shared/bench/README.md) runs stably.
+//
+// Claim: 2000 steps (0.2 s) of the undamped volume_linear pile in six fixed walls at dt = 1e-4 s stay
+// stable: the instability guard (finite state; H = stored + dissipated not growing by > 5 % of the energy in
+// motion over 10 checks) never fires, every centroid stays inside the box, no overlap exceeds 2 % of a cell
+// volume (initial overlaps ~0.1 %; gravity compresses the pile by ~rho g H / k_V ~ 3e-4 of a cell size per
+// layer), and the pile stays compact: kinetic energy < 10 % of m g H (H = box height) — a blow-up or
+// explosion gives O(1) or more. Also: 1 thread and 2 threads give bit-identical trajectories (the gather
+// order is fixed per particle), checked on the first 200 steps.
+#include <catch2/catch.hpp>
+#include <omp.h>
+
+#include "voronoi_box_scene.hpp"
+
+using namespace ridgedem;
+using namespace ridgedem::verify;
+
+namespace {
+const std::string kObj = std::string(RIDGEDEM_SHARED_DIR) + "/bench/voronoi-box-512.obj";
+}
+
+TEST_CASE("voronoi box of 512 cells runs stably for 2000 steps", "[contact][voronoi]") {
+  auto vb = make_voronoi_box(kObj, voronoi_box_params());
+  const Vec3 lo = vb.lo, hi = vb.hi;
+  auto* cm = vb.contact;
+  const std::size_t n = vb.cells;
+  integrate::Simulation sim(std::move(vb.sys), sim_params(1e-4));
+  double mass = 0, vmin = 1e9;
+  for (std::size_t i = 0; i < n; ++i) mass += sim.system().state.mass[i];
+  for (std::size_t i = 0; i < n; ++i) vmin = std::min(vmin, sim.system().state.mass[i] / 2600.0);
+  std::size_t carrying = 0;
+  for (int k = 0; k < 2000; ++k) {
+    sim.step();
+    carrying = std::max(carrying, cm->carrying_contacts());
+  }
+  REQUIRE_NOTHROW(sim.check());
+  const auto& s = sim.system().state;
+  for (std::size_t i = 0; i < n; ++i) {
+    REQUIRE((s.x[i].array() > lo.array()).all());
+    REQUIRE((s.x[i].array() < hi.array()).all());
+  }
+  double vmax = 0;
+  for (const auto& c : cm->history().records()) vmax = std::max(vmax, c.volume);
+  const auto L = sim.ledger();
+  INFO("carrying contacts " << carrying << ", max overlap / smallest cell " << vmax / vmin << ", kinetic "
+                            << L.kinetic << " J, m g H " << mass * 9.81 * (hi.z() - lo.z()) << " J");
+  CHECK(carrying > 5 * n / 2);
+  CHECK(vmax < 0.02 * vmin);
+  CHECK(L.kinetic < 0.1 * mass * 9.81 * (hi.z() - lo.z()));
+}
+
+TEST_CASE("contact forces are bit-identical for 1 and 2 threads", "[contact][voronoi][determinism]") {
+  std::vector<Vec3> x[2];
+  for (int t = 0; t < 2; ++t) {
+    omp_set_num_threads(t + 1);
+    auto vb = make_voronoi_box(kObj, voronoi_box_params());
+    integrate::Simulation sim(std::move(vb.sys), sim_params(1e-4));
+    for (int k = 0; k < 200; ++k) sim.step();
+    x[t] = sim.system().state.x;
+    for (std::size_t i = 0; i < x[t].size(); ++i) x[t].push_back(sim.system().state.force[i]);
+  }
+  omp_set_num_threads(2);
+  REQUIRE(x[0].size() == x[1].size());
+  for (std::size_t i = 0; i < x[0].size(); ++i) REQUIRE((x[0][i].array() == x[1][i].array()).all());
+}
