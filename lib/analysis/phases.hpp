@@ -8,11 +8,14 @@
 // The paper does not state what "negligible" means. Criterion used here (an option, see PhaseCriterion):
 //   reference slope s_ref = the largest interval slope of the record (the steepest rise of phase I);
 //   phase I ends at the start of the first interval AFTER the steepest one whose slope magnitude
-//     initial_slope:    |s_k| < fraction · s_ref                      (default, fraction = 0.1), or
+//     initial_slope:    |s_k| < fraction · s_ref                      (default, fraction = 0.15), or
 //     relative_change:  |s_k| · Δ < fraction · mean running mean on the interval (the force changes by less
 //                       than `fraction` of its level over one interval).
 // A ramp that ends inside an interval makes that interval non-negligible, so the detected δ_II lies within one
 // slope interval after the true end of the rise (never before it).
+// Why 0.15: the running mean (window w) rounds the kink at the end of a ramp of slope s; the first flat interval
+// then still shows a slope s·w/(8Δ) = s/16 for the paper's w = Δ/2, i.e. 0.0625 s_ref without any noise. A
+// threshold of 0.1 would leave a margin of only 0.04 s_ref for the fluctuations; 0.15 leaves 0.09 s_ref.
 // Windows are lengths at the record's own scale: lab scale uses the full-scale values divided by λ (1 m, 2 m).
 // Running mean: centred, the window truncated at the ends of the record.
 #pragma once
@@ -32,7 +35,7 @@ struct PhaseOptions {
   double slope_interval = 20.0;  ///< slope interval Δ [m] (FS paper value 20 m)
   double grid_step = 0.0;        ///< common δ grid step [m]; 0 = the finest median sample spacing of the repeats
   PhaseCriterion criterion = PhaseCriterion::initial_slope;
-  double fraction = 0.1;  ///< threshold fraction of the criterion [-]
+  double fraction = 0.15;  ///< threshold fraction of the criterion [-] (see above)
   double fixed_start = std::numeric_limits<double>::quiet_NaN();  ///< if finite: impose δ_II [m], skip detection
 };
 

@@ -18,6 +18,8 @@ const char* to_string(BondEventKind k) { return k == BondEventKind::broken ? "br
 
 namespace {
 constexpr std::uint8_t kOnset = 1, kBroken = 2;
+/// Below this many beams (particles) a parallel region costs more than it saves (thread wake-up ~ 1-10 us).
+constexpr std::int64_t kParallelMin = 512;
 FailureMode classify(double tension, double shear) {
   if (tension >= 0.9) return FailureMode::tension;
   if (shear >= 0.9) return FailureMode::shear;
@@ -73,7 +75,7 @@ void BeamSet::accumulate(const ForceContext& ctx, ParticleState& s) {
   const SofteningLaw& law = *softening_;
   const bool damp_on = damping_on_;
   bool any_event = false;
-#pragma omp parallel for schedule(static) reduction(|| : any_event)
+#pragma omp parallel for schedule(static) reduction(|| : any_event) if (n >= kParallelMin)
   for (std::int64_t b = 0; b < n; ++b) {
     Beam& bm = beams_[b];
     flag_[b] = 0;
@@ -126,7 +128,7 @@ void BeamSet::accumulate(const ForceContext& ctx, ParticleState& s) {
 
   // Deterministic gather: each particle sums its beams in ascending beam order.
   const std::int64_t np = static_cast<std::int64_t>(n_particles_);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (np >= kParallelMin)
   for (std::int64_t p = 0; p < np; ++p) {
     Vec3 f = Vec3::Zero(), m = Vec3::Zero();
     for (std::int32_t e = inc_off_[p]; e < inc_off_[p + 1]; ++e) {

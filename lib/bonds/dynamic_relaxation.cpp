@@ -1,7 +1,9 @@
 // ridgedem/bonds/dynamic_relaxation.cpp — kinetic-damping dynamic relaxation (see dynamic_relaxation.hpp).
 #include "bonds/dynamic_relaxation.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/error.hpp"
 
@@ -48,6 +50,11 @@ RelaxationResult relax(ParticleState& s, BeamSet& beams, const RelaxationProblem
     Lsum += bm.L0;
   }
   const double Lref = opt.length_scale > 0.0 ? opt.length_scale : (beams.size() ? Lsum / beams.size() : 1.0);
+  double xmax = Lref, s2 = 0.0;
+  for (std::size_t p = 0; p < n; ++p) {
+    xmax = std::max(xmax, s.x[p].norm());
+    s2 += mt[p] * mt[p] + (mr[p] / Lref) * (mr[p] / Lref);
+  }
   for (std::size_t p = 0; p < n; ++p) {
     mt[p] = std::max(0.25 * opt.mass_safety * mt[p], 1e-300);
     mr[p] = std::max(0.25 * opt.mass_safety * mr[p], 1e-300);
@@ -67,6 +74,7 @@ RelaxationResult relax(ParticleState& s, BeamSet& beams, const RelaxationProblem
   std::vector<Vec3> save_v = s.v, save_w = s.omega;
 
   RelaxationResult res;
+  res.roundoff_floor = 2.0 * std::numeric_limits<double>::epsilon() * xmax * std::sqrt(s2);
   double ke_prev = 0.0;
   ForceContext ctx;
   ctx.dt = 1.0;
@@ -99,6 +107,11 @@ RelaxationResult relax(ParticleState& s, BeamSet& beams, const RelaxationProblem
     }
     if (res.residual <= opt.tolerance * std::max(res.reference, opt.force_floor)) {
       res.converged = true;
+      break;
+    }
+    if (res.residual <= res.roundoff_floor) {
+      res.converged = true;
+      res.at_roundoff = true;
       break;
     }
     if (ke < ke_prev) {

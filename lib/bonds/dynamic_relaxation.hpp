@@ -11,7 +11,10 @@
 // Convergence criterion: || r || <= tolerance * max(|| f_ref ||, force_floor), where r collects the residual
 // force and moment/length_scale on every free DOF (beam loads + applied loads) and f_ref collects the applied
 // loads together with the reactions on the fixed DOFs (so displacement-controlled problems have a reference
-// too). length_scale (default: mean L0) converts moments to forces.
+// too). length_scale (default: mean L0) converts moments to forces. The residual cannot drop below the round-off
+// of the beam forces, ~ eps |x| k per particle (positions are absolute), so a relaxation also counts as converged
+// when || r || <= roundoff_floor = 2 eps max|x| sqrt(sum_p S_p^2), S_p the Gershgorin stiffness bound of
+// particle p (reported in the result; use loads well above it, or a coarser tolerance, to make it irrelevant).
 //
 // Fixed DOFs: particles that are not Motion::free are fixed entirely; `fixed` optionally adds per-particle world
 // DOF masks (bits 0..2: translation x, y, z; bits 3..5: rotation about x, y, z). Prescribed displacements are
@@ -44,6 +47,8 @@ struct RelaxationResult {
   std::int64_t iterations = 0;
   double residual = 0.0;   ///< final || r || [N]
   double reference = 0.0;  ///< final || f_ref || [N]
+  double roundoff_floor = 0.0;  ///< estimated round-off level of || r || [N]
+  bool at_roundoff = false;     ///< converged on the round-off floor rather than on tolerance
 };
 
 /// Relaxes `state` (positions and orientations of free DOFs) to equilibrium with the beams and the loads.

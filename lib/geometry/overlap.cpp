@@ -30,6 +30,8 @@
 #include <emmintrin.h>
 #endif
 
+#include "geometry/exact_shift.hpp"
+
 namespace ridgedem::geometry {
 
 namespace {
@@ -54,11 +56,6 @@ static_assert(ClipMesh::kMaxV <= 256 && kMaxPlanes <= 256, "indices are stored a
 
 enum class ClipResult { kNoCut, kCut, kEmpty, kOverflow };
 
-Vec3 exact_shift_origin(const Vec3& p, double mag) {
-  if (!(mag > 0.0) || !std::isfinite(mag)) return Vec3::Zero();
-  const double g = std::ldexp(1.0, std::ilogb(mag) + 1 - 20);
-  return Vec3(g * std::nearbyint(p.x() / g), g * std::nearbyint(p.y() / g), g * std::nearbyint(p.z() / g));
-}
 
 // Pseudo-angle of (x, y) in [0, 4), monotone in the true angle.
 inline double pseudo_angle(double x, double y) {
@@ -99,7 +96,8 @@ void sort_cap_by_angle(const ClipMesh& m, const Vec3& n, std::uint8_t* cap, int 
 
 // Clips `in` by the half-space of plane `pl` (normal n) given the vertex distances s (signed, outward) and
 // writes `out`.
-ClipResult clip_mesh(const ClipMesh& in, const double* s, double eps, const Vec3& n, int pl, ClipMesh& out) {
+// Scalar on purpose: the loops are a handful of iterations long, where vectorised code only adds overhead.
+__attribute__((optimize("no-tree-vectorize"))) ClipResult clip_mesh(const ClipMesh& in, const double* s, double eps, const Vec3& n, int pl, ClipMesh& out) {
   // Class of every vertex, once: +1 outside, 0 on the plane, −1 inside; code = the same as a bit (4, 2, 1).
   std::array<signed char, ClipMesh::kMaxV> cls;
   std::array<std::uint8_t, ClipMesh::kMaxV> code;
@@ -117,13 +115,12 @@ ClipResult clip_mesh(const ClipMesh& in, const double* s, double eps, const Vec3
   std::array<std::uint8_t, ClipMesh::kMaxV> map;
   std::array<std::int16_t, ClipMesh::kMaxV> x_head, x_next;  // crossings listed per outside vertex
   std::array<std::uint8_t, ClipMesh::kMaxV> x_in, x_new;
-  std::array<bool, ClipMesh::kMaxV> on, in_cap;
+  std::array<bool, ClipMesh::kMaxV> in_cap;
   std::array<std::int16_t, ClipMesh::kMaxV> cap_next;  // chained cap: on-plane vertex → next one
   out.nv = 0;
   for (int i = 0; i < in.nv; ++i) {
     if (cls[i] <= 0) {
       map[i] = static_cast<std::uint8_t>(out.nv);
-      on[out.nv] = cls[i] == 0;
       in_cap[out.nv] = false;
       cap_next[out.nv] = -1;
       out.v[out.nv++] = in.v[i];
@@ -135,31 +132,45 @@ ClipResult clip_mesh(const ClipMesh& in, const double* s, double eps, const Vec3
   bool chain_ok = true;
   out.nf = 0;
   int w = 0;
+  // Each on-plane edge p → q of a kept face is the edge q → p of the cap.
+  auto cap_edge = [&](int p, int q) {
+    chain_ok &= cap_next[q] < 0;
+    cap_next[q] = static_cast<std::int16_t>(p);
+    in_cap[p] = in_cap[q] = true;
+    ++n_cap_edges;
+  };
   for (int f = 0; f < in.nf; ++f) {
     const int b = in.fbeg[f], m = in.fbeg[f + 1] - b;
     if (w + 2 * m > ClipMesh::kMaxIdx) return ClipResult::kOverflow;  // a face gains at most one vertex
-    const int start = w;
     unsigned any = 0;
     for (int k = 0; k < m; ++k) any |= code[in.idx[b + k]];
-    if (!(any & 1u)) continue;  // no vertex strictly inside: the face is cut away (or lies in the plane)
-    int n_on = 0;
+    // A face survives iff it has a vertex strictly inside; faces lying in the plane are replaced by the cap.
+    if (!(any & 1u)) continue;
+    const int start = w;
+    int first = 0, prev = 0;
+    bool first_on = false, prev_on = false;
+    auto emit = [&](int v, bool v_on) {
+      if (w == start) {
+        first = v;
+        first_on = v_on;
+      } else if (v_on && prev_on) {
+        cap_edge(prev, v);
+      }
+      out.idx[w++] = static_cast<std::uint8_t>(v);
+      prev = v;
+      prev_on = v_on;
+    };
     if (!(any & 4u)) {  // nothing outside: the face is kept whole
       for (int k = 0; k < m; ++k) {
         const int i = in.idx[b + k];
-        out.idx[w++] = map[i];
-        n_on += cls[i] == 0;
+        emit(map[i], cls[i] == 0);
       }
-    } else {
-      int i = in.idx[b];
+    } else {  // Sutherland–Hodgman over the edges p → q
+      int p = in.idx[b + m - 1], cp = cls[p];
       for (int k = 0; k < m; ++k) {
-        const int j = in.idx[b + (k + 1 == m ? 0 : k + 1)];
-        const int ci = cls[i], cj = cls[j];
-        if (ci <= 0) {
-          out.idx[w++] = map[i];
-          n_on += ci == 0;
-        }
-        if (ci * cj < 0) {
-          const int vi = ci < 0 ? i : j, vo = ci < 0 ? j : i;
+        const int q = in.idx[b + k], cq = cls[q];
+        if (cp * cq < 0) {
+          const int vi = cp < 0 ? p : q, vo = cp < 0 ? q : p;
           int e = x_head[vo];
           while (e >= 0 && x_in[e] != vi) e = x_next[e];
           if (e < 0) {
@@ -170,34 +181,22 @@ ClipResult clip_mesh(const ClipMesh& in, const double* s, double eps, const Vec3
             x_new[e] = static_cast<std::uint8_t>(out.nv);
             x_next[e] = x_head[vo];
             x_head[vo] = static_cast<std::int16_t>(e);
-            on[out.nv] = true;
             in_cap[out.nv] = false;
             cap_next[out.nv] = -1;
             out.v[out.nv++] = in.v[vi] + t * (in.v[vo] - in.v[vi]);
           }
-          out.idx[w++] = x_new[e];
-          ++n_on;
+          emit(x_new[e], true);
         }
-        i = j;
+        if (cq <= 0) emit(map[q], cq == 0);
+        p = q;
+        cp = cq;
       }
     }
-    // A face survives iff it has a vertex strictly inside; faces lying in the plane are replaced by the cap.
-    if (w - start < 3) {
+    if (w - start < 3) {  // cannot happen with a vertex inside; kept as a guard
       w = start;
       continue;
     }
-    if (n_on >= 2) {
-      // Each on-plane edge p → q of this face is the edge q → p of the cap.
-      for (int k = start; k < w; ++k) {
-        const int p = out.idx[k], q = out.idx[k + 1 == w ? start : k + 1];
-        if (on[p] && on[q]) {
-          chain_ok &= cap_next[q] < 0;
-          cap_next[q] = static_cast<std::int16_t>(p);
-          in_cap[p] = in_cap[q] = true;
-          ++n_cap_edges;
-        }
-      }
-    }
+    if (prev_on && first_on) cap_edge(prev, first);
     out.fbeg[out.nf] = static_cast<std::uint16_t>(start);
     out.plane[out.nf] = in.plane[f];
     out.both[out.nf++] = in.both[f];
@@ -290,7 +289,7 @@ bool overlap(const ConvexPolyhedron& a, const ConvexPolyhedron& b, Overlap& out,
                               std::max(lob.cwiseAbs().maxCoeff(), hib.cwiseAbs().maxCoeff()));
   const double size = std::max((hia - loa).maxCoeff(), (hib - lob).maxCoeff());
   const double eps = kOnPlaneUlps * std::numeric_limits<double>::epsilon() * (size + mag);
-  const Vec3 o = exact_shift_origin(0.5 * (suma / nva + sumb / nvb), mag);
+  const Vec3 o = detail::exact_shift_origin(0.5 * (suma / nva + sumb / nvb), mag);
 
   // 3. Working mesh = A in the local frame (also as coordinate columns for the distance table).
   ClipMesh m0, m1;

@@ -16,20 +16,14 @@
 #include <cmath>
 #include <limits>
 
+#include "geometry/exact_shift.hpp"
+
 namespace ridgedem::geometry {
 
 namespace {
 
 // On-plane tolerance in units of double round-off times (body size + distance from the world origin).
 constexpr double kOnPlaneUlps = 32.0;
-
-// A point near `p` whose subtraction from any coordinate of magnitude <= `mag` is exact: rounded to a grid
-// of spacing 2^(e-20) with 2^e >= mag, a multiple of the ulp of every such coordinate.
-Vec3 exact_shift_origin(const Vec3& p, double mag) {
-  if (!(mag > 0.0) || !std::isfinite(mag)) return Vec3::Zero();
-  const double g = std::ldexp(1.0, std::ilogb(mag) + 1 - 20);
-  return Vec3(g * std::nearbyint(p.x() / g), g * std::nearbyint(p.y() / g), g * std::nearbyint(p.z() / g));
-}
 
 // Accumulates the fan of polygon `q[0..m)` (relative coordinates) into the tetrahedral volume (×6) and first
 // moment (×24) about the apex at `apex`, and the polygon's area and first moment of area along `n`.
@@ -72,7 +66,7 @@ void clip_by_plane(const ConvexPolyhedron& p, const Vec3& n, double d, PlaneClip
     mag = std::max(mag, p.vertex(i).cwiseAbs().maxCoeff());
   }
   mean /= nv;
-  const Vec3 o = exact_shift_origin(mean, mag);
+  const Vec3 o = detail::exact_shift_origin(mean, mag);
   std::array<Vec3, ConvexPolyhedron::kMaxVertices> v;
   double radius = 0.0;
   for (int i = 0; i < nv; ++i) {

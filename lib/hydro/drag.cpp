@@ -1,10 +1,11 @@
 // ridgedem/hydro/drag.cpp — face-based quadratic drag on the wetted surface (see drag.hpp).
 #include "hydro/drag.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cstring>
 
 #include "core/error.hpp"
-#include "geometry/plane_clip.hpp"
 
 namespace ridgedem::hydro {
 
@@ -13,22 +14,61 @@ namespace ridgedem::hydro {
 constexpr std::size_t kParallelMin = 256;
 
 namespace {
-/// Area [m^2] and centroid of face f of a convex polyhedron (triangle fan from the first vertex).
-void face_area_centroid(const geometry::ConvexPolyhedron& p, int f, double& area, Vec3& centroid) {
-  const int m = p.face_size(f);
-  const Vec3& a = p.vertex(p.face_vertex(f, 0));
-  const Vec3& n = p.normal(f);
-  area = 0.0;
-  Vec3 c = Vec3::Zero();
-  for (int k = 1; k + 1 < m; ++k) {
-    const Vec3& b = p.vertex(p.face_vertex(f, k));
-    const Vec3& d = p.vertex(p.face_vertex(f, k + 1));
-    const double t = 0.5 * (b - a).cross(d - a).dot(n);
-    area += t;
-    c += t * (a + b + d) / 3.0;
+
+constexpr int kMaxPoly = 2 * geometry::ConvexPolyhedron::kMaxVertices + 8;
+
+/// A small convex polygon with one scalar per vertex (the normal velocity u_n), inline storage.
+struct Poly {
+  int n = 0;
+  std::array<Vec3, kMaxPoly> p;
+  std::array<double, kMaxPoly> u;
+};
+
+/// Keeps the part of `in` where s(vertex) <= 0, with s given per vertex; linear interpolation on crossing edges
+/// (of position and u: both are linear on the face). Sutherland & Hodgman (1974) for one half-plane.
+template <class Side>
+void clip(const Poly& in, Poly& out, Side side) {
+  out.n = 0;
+  for (int k = 0; k < in.n; ++k) {
+    const int j = (k + 1) % in.n;
+    const double sk = side(in, k), sj = side(in, j);
+    if (sk <= 0.0 && out.n < kMaxPoly) {
+      out.p[out.n] = in.p[k];
+      out.u[out.n++] = in.u[k];
+    }
+    if ((sk < 0.0 && sj > 0.0) || (sk > 0.0 && sj < 0.0)) {
+      const double t = sk / (sk - sj);
+      if (out.n < kMaxPoly) {
+        out.p[out.n] = in.p[k] + t * (in.p[j] - in.p[k]);
+        out.u[out.n++] = in.u[k] + t * (in.u[j] - in.u[k]);
+      }
+    }
   }
-  centroid = area > 0.0 ? Vec3(c / area) : a;
 }
+
+/// ∫ u² dA and ∫ u² (r − x) dA over a convex polygon with u linear (degree-3 rule per fan triangle:
+/// centroid weight −27/48, points (3/5, 1/5, 1/5) weight 25/48; Stroud 1971, T2:3-1).
+void integrate(const Poly& P, const Vec3& n, const Vec3& x, double& I0, Vec3& I1) {
+  I0 = 0.0;
+  I1.setZero();
+  for (int k = 1; k + 1 < P.n; ++k) {
+    const Vec3 a = P.p[0] - x, b = P.p[k] - x, c = P.p[k + 1] - x;
+    const double area = 0.5 * (b - a).cross(c - a).dot(n);
+    if (!(area > 0.0)) continue;
+    const double ua = P.u[0], ub = P.u[k], uc = P.u[k + 1];
+    auto acc = [&](double wa, double wb, double wc, double w) {
+      const double uq = wa * ua + wb * ub + wc * uc;
+      const double f = w * area * uq * uq;
+      I0 += f;
+      I1 += f * (wa * a + wb * b + wc * c);
+    };
+    acc(1.0 / 3, 1.0 / 3, 1.0 / 3, -27.0 / 48);
+    acc(0.6, 0.2, 0.2, 25.0 / 48);
+    acc(0.2, 0.6, 0.2, 25.0 / 48);
+    acc(0.2, 0.2, 0.6, 25.0 / 48);
+  }
+}
+
 }  // namespace
 
 Drag::Drag(const geometry::PosedShapes* shapes, const WaterParams& water, const std::vector<std::uint32_t>* exposed)
@@ -50,33 +90,38 @@ void Drag::accumulate(const ForceContext& ctx, ParticleState& state) {
 #pragma omp parallel for schedule(dynamic, 64) if (n >= kParallelMin)
   for (std::size_t i = 0; i < n; ++i) {
     Vec3 f_new = Vec3::Zero(), t_new = Vec3::Zero();
-    if (state.is_free(i) && shapes_->aabb[i].lo.z() < zw) {
+    if (state.is_free(i) && half_rho_cd > 0.0 && shapes_->aabb[i].lo.z() < zw) {
       const auto& world = shapes_->world[i];
       const bool fully = shapes_->aabb[i].hi.z() <= zw;
-      geometry::PlaneClip clip;
-      if (!fully) geometry::clip_by_plane(world, Vec3::UnitZ(), zw, clip);
       const std::uint32_t mask = masked ? (*exposed_)[i] : 0xFFFFFFFFu;
       const Vec3& x = state.x[i];
       const Vec3& v = state.v[i];
       const Vec3& w = state.omega[i];
+      Poly face, wet, adv;
       for (int f = 0; f < world.num_faces(); ++f) {
         if (!(mask & (1u << f))) continue;
-        double area;
-        Vec3 rf;
-        if (fully) {
-          face_area_centroid(world, f, area, rf);
-        } else {
-          area = clip.face_area_below[f];
-          rf = clip.face_centroid_below[f];
-        }
-        if (area <= 0.0) continue;
         const Vec3& nf = world.normal(f);
-        const Vec3 arm = rf - x;
-        const double un = (v + w.cross(arm)).dot(nf);
-        if (un <= 0.0) continue;  // face retreating from (or sliding along) the water: no pressure drag
-        const Vec3 ff = (-half_rho_cd * area * un * un) * nf;
-        f_new += ff;
-        t_new += arm.cross(ff);
+        face.n = world.face_size(f);
+        double umax = 0.0, zmin = face.n ? world.vertex(world.face_vertex(f, 0)).z() : 0.0;
+        for (int k = 0; k < face.n; ++k) {
+          face.p[k] = world.vertex(world.face_vertex(f, k));
+          face.u[k] = (v + w.cross(face.p[k] - x)).dot(nf);
+          umax = std::max(umax, face.u[k]);
+          zmin = std::min(zmin, face.p[k].z());
+        }
+        if (umax <= 0.0 || zmin >= zw) continue;  // retreating everywhere or dry
+        const Poly* wetted = &face;
+        if (!fully) {
+          clip(face, wet, [zw](const Poly& P, int k) { return P.p[k].z() - zw; });
+          wetted = &wet;
+        }
+        clip(*wetted, adv, [](const Poly& P, int k) { return -P.u[k]; });  // keep u_n >= 0
+        if (adv.n < 3) continue;
+        double I0;
+        Vec3 I1;
+        integrate(adv, nf, x, I0, I1);
+        f_new += (-half_rho_cd * I0) * nf;
+        t_new += (-half_rho_cd) * I1.cross(nf);
       }
     }
     // Dissipation over [t^{n-1}, t^n]: trapezoid of the previous and the new drag force against the

@@ -61,8 +61,13 @@ void InstabilityGuard::check(const ParticleState& s, const EnergyLedger& e, doub
                    std::abs(e.dissipated()) + std::abs(e.work_in);
   const double U = e.gravity_potential + e.buoyancy_potential;
   const double floor = 1e-9 * (std::abs(e.gravity_potential) + std::abs(e.buoyancy_potential)) + 1e-300;
-  if (h_.size() >= 2) {  // needs a spread of old records to define the scale
+  if (!h_.empty()) {
+    // With a single earlier record (the first check of a run) its potential spread is taken up to now.
     double h_min = H, s_max = 0.0, u_min = h_.front().potential, u_max = u_min;
+    if (h_.size() == 1) {
+      u_min = std::min(u_min, U);
+      u_max = std::max(u_max, U);
+    }
     for (const Record& r : h_) {
       h_min = std::min(h_min, r.H);
       s_max = std::max(s_max, r.S);

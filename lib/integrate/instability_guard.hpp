@@ -7,8 +7,9 @@
 //      S = max over the window's earlier records of (|K| + |beam_elastic| + |contact_elastic| + dissipated +
 //      |work_in|) plus the spread (max − min) of U_g + U_b over those records (potentials enter only through
 //      their changes, their datum being arbitrary; the current check is left out of S so that a runaway cannot
-//      raise its own allowance), and floor = 1e-9 (|U_g| + |U_b|) absorbs round-off. It needs two earlier
-//      records. This is a heuristic for runaways; the non-finite test is exact.
+//      raise its own allowance; at the first check of a run, with one earlier record, the spread runs up to now), and
+//      floor = 1e-9 (|U_g| + |U_b|) absorbs round-off. This is a heuristic for runaways; the non-finite test is
+//      exact.
 //      Why rel_tol = 100 by default: with velocities synchronised to whole steps a STABLE linear oscillation
 //      with a = omega dt shows an apparent energy excess of up to a²/(4 − a²) times its conserved leapfrog
 //      ("shadow") energy ½ m v^{n−½}·v^{n+½} + U — 4.3 at dt = 0.9 dt_crit, 24 at 0.98, 100 at 0.995 — so a

@@ -132,7 +132,10 @@ void Simulation::init(const SimulationParams& params, const SimulationCheckpoint
     work_in_ = restart->work_in;
     if (drag_) drag_->set_history(restart->drag);
     guard_.set_history(restart->guard_history);
-    last_good_ = GoodState{s, checkpoint()};
+    last_good_.emplace();
+    last_good_->state = s;
+    last_good_->checkpoint = checkpoint();
+    for (auto& t : sys.terms) last_good_->term_histories.push_back(t->save_history());
     return;
   }
 
@@ -295,12 +298,11 @@ Vec3 Simulation::angular_velocity(std::size_t i) const {
 void Simulation::run_guard() {
   const ParticleState& s = sys_->state;
   guard_.check(s, ledger(), time_, step_, dt_, stable_.dt_crit);
-  if (last_good_) {
-    last_good_->state = s;
-    last_good_->checkpoint = checkpoint();
-  } else {
-    last_good_ = GoodState{s, checkpoint()};
-  }
+  if (!last_good_) last_good_.emplace();
+  last_good_->state = s;  // copy-assignment reuses the snapshot's capacity
+  last_good_->checkpoint = checkpoint();
+  last_good_->term_histories.resize(sys_->terms.size());
+  for (std::size_t k = 0; k < sys_->terms.size(); ++k) last_good_->term_histories[k] = sys_->terms[k]->save_history();
 }
 
 void Simulation::check() { run_guard(); }

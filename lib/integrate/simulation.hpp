@@ -36,7 +36,8 @@
 // Force terms in System::terms with histories must be restored by the caller before that.
 //
 // Instability: every guard.interval steps (and in check()) the InstabilityGuard runs; each passed check
-// snapshots the state (last_good()); a failed one throws InstabilityError and the snapshot stays available.
+// snapshots the state, the integrator checkpoint and the System terms' history blobs (last_good()); a failed
+// check throws InstabilityError and the snapshot stays available.
 #pragma once
 #include <cstdint>
 #include <deque>
@@ -74,10 +75,13 @@ struct SimulationCheckpoint {
   std::deque<InstabilityGuard::Record> guard_history;
 };
 
-/// A copy of the state at the last passed guard check.
+/// A copy of the state at the last passed guard check: what a checkpoint written after an InstabilityError
+/// must contain instead of the current (corrupted) data.
 struct GoodState {
   ParticleState state;
   SimulationCheckpoint checkpoint;
+  /// ForceTerm::save_history() of each System::terms entry (same order) at that check.
+  std::vector<std::vector<std::uint8_t>> term_histories;
 };
 
 class Simulation {

@@ -83,6 +83,20 @@ std::vector<double> flatten(const std::vector<Vec3>& a) {
   return out;
 }
 
+std::string xml_escape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    switch (c) {
+      case '&': o += "&amp;"; break;
+      case '<': o += "&lt;"; break;
+      case '>': o += "&gt;"; break;
+      case '"': o += "&quot;"; break;
+      default: o += c;
+    }
+  }
+  return o;
+}
+
 void write_text_atomically(const std::string& path, const std::string& text) {
   const std::string tmp = path + ".tmp";
   {
@@ -251,11 +265,11 @@ void ResultWriter::finish(const RunMeta& meta, double wall_time_s, std::int64_t 
   fs::rename(m.part_path, m.final_path);
 
   if (!m.write_xdmf) return;
-  const std::string h5name = fs::path(m.final_path).filename().string();
+  const std::string h5name = xml_escape(fs::path(m.final_path).filename().string());
   std::ostringstream x;
   x << "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
     << "<Xdmf Version=\"3.0\">\n <Domain>\n"
-    << "  <Grid Name=\"" << (meta.case_name.empty() ? "bodies" : meta.case_name)
+    << "  <Grid Name=\"" << xml_escape(meta.case_name.empty() ? "bodies" : meta.case_name)
     << "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
   for (std::size_t k = 0; k < m.snapshot_times.size(); ++k) {
     const std::string snap = h5name + ":" + layout::kSnapshots + "/" + std::to_string(k);

@@ -114,6 +114,7 @@ RunReport run_case(const RunOptions& opt) {
   }
 
   scene::BuiltScene built = scene::build_scene(spec);
+  if (opt.add_terms) opt.add_terms(built.system);
   const std::vector<std::int32_t> shape_of_body = built.system.state.shape;
   const std::vector<geometry::ConvexPolyhedron> shapes = built.system.shapes->body;
   std::optional<integrate::Simulation> simopt;

@@ -17,8 +17,11 @@
 #pragma once
 #include <csignal>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
+
+#include "integrate/system.hpp"
 
 namespace ridgedem::io {
 
@@ -31,6 +34,9 @@ struct RunOptions {
   bool progress = false;               ///< progress line on stderr
   std::int64_t interrupt_after_steps = -1;  ///< test hook: behave as if interrupted after this step (-1 = off)
   const volatile std::sig_atomic_t* stop_flag = nullptr;  ///< set by a signal handler
+  /// Called on the built System before the Simulation is made (e.g. tests adding force terms); on resume the
+  /// same terms must be added so that their histories can be restored.
+  std::function<void(integrate::System&)> add_terms;
 };
 
 struct RunReport {

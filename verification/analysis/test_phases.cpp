@@ -133,3 +133,16 @@ TEST_CASE("imposed phase start", "[analysis][phases]") {
   CHECK(pa.phase.delta_II == 6.0);
   CHECK(pa.phase.F_II == Approx(300).epsilon(1e-12));
 }
+
+TEST_CASE("the running mean leaves slope s*w/(8*Delta) in the first flat interval (why fraction = 0.15)", "[analysis][phases]") {
+  // Noise-free ramp of slope s = 250 N/m to delta_I = 4 m. The centred 1 m window at delta = 4 m averages the
+  // ramp's last 0.5 m and the plateau's first 0.5 m: deficit s*w/8 (triangle area / w); at 6 m the deficit is 0.
+  // Slope of [4, 6] m = s*w/(8*2 m) = s/16. The discrete window (101 samples) matches to O(step/w) = 1 %.
+  const auto pa = analyse_phases(repeats(4.0, 1000, 0, 1), paper_phase_options(0.1));
+  REQUIRE(pa.intervals.size() >= 3);
+  CHECK(pa.intervals[2].start == Approx(4.0));
+  CHECK(pa.intervals[2].slope == Approx(250.0 / 16).epsilon(0.02));
+  CHECK(pa.phase.delta_II == Approx(4.0));
+  // The steepest interval, [2, 4] m, loses the same s/16 at its upper end: s_ref = 15 s/16.
+  CHECK(pa.phase.reference_slope == Approx(250.0 * 15 / 16).epsilon(0.01));
+}

@@ -14,8 +14,9 @@
 // 4. Large deflection (tip load P L^2/(EI) = 3, tip rotation ~ 60 deg): tip displacement against Reissner's
 //    geometrically exact (extensible, shearable) elastica integrated by RK4 with shooting (Reissner 1972; the
 //    continuum limit of co-rotational Timoshenko elements). Observed order 2 (band +-0.2) and a ceiling.
-// Tolerances: small-load cases are linear to (delta/L)^2 ~ 1e-12 and dynamic relaxation stops at a relative
-// residual 1e-12, which moves the tip by <~ cond * 1e-12 (cond <~ 1e4 here): rel 1e-7 on exact results.
+// Tolerances: small-load cases (delta/L ~ 1e-4) are linear to (delta/L)^2 ~ 1e-8, and dynamic relaxation stops
+// at a relative residual 1e-10 (the round-off floor of the beam forces is ~ ulp(x) k_ax / P ~ 1e-11 at this
+// load), which moves the tip by <~ 1e-10 * cond: rel 1e-7 on results that are exact in theory.
 // Gnuplot: plot 'elastica.dat' u (log($1)):(log($2)) — not needed for pass/fail.
 #include <catch2/catch.hpp>
 
@@ -41,7 +42,7 @@ struct TipResult {
 
 /// Cantilever along x (e3 = z), clamped at particle 0, nodal loads `loads` (size n+1) in z.
 TipResult solve_cantilever(int n, double L, double b, double h, const std::vector<double>& loads_z,
-                           double tol = 1e-12) {
+                           double tol = 1e-10) {
   Chain c = straight_chain(n, L / n, b, h, test_material(), 900.0, true);
   bonds::BeamSet set(c.beams, c.s, elastic_options());
   bonds::RelaxationProblem pb;
@@ -116,7 +117,7 @@ TEST_CASE("stubby cantilever L/h = 2: Timoshenko deflection, Euler-Bernoulli rej
   const double h = 0.1, b = 0.1, L = 2 * h;
   const auto s = bonds::BeamSection::rectangle(b, h);
   const double E = test_material().E;
-  const double P = 1e-6 * L / (L * L * L / (3 * E * s.I2));  // delta / L ~ 1e-6: linear regime
+  const double P = 1e-4 * L / (L * L * L / (3 * E * s.I2));  // delta / L ~ 1e-4: linear regime
   const double dT = timoshenko_tip(P, L, b, h);
   const double dEB = P * L * L * L / (3 * E * s.I2);
   INFO("shear share of the deflection " << 1 - dEB / dT);
@@ -134,7 +135,7 @@ TEST_CASE("slender cantilever L/h = 20: exact for every N", "[beam][cantilever]"
   const double h = 0.05, b = 0.08, L = 20 * h;
   const auto s = bonds::BeamSection::rectangle(b, h);
   const double E = test_material().E;
-  const double P = 1e-6 * L / (L * L * L / (3 * E * s.I2));
+  const double P = 1e-4 * L / (L * L * L / (3 * E * s.I2));
   const double dT = timoshenko_tip(P, L, b, h);
   for (int n : {1, 2, 4, 8}) {
     const TipResult r = solve_cantilever(n, L, b, h, tip_load(n, P));
@@ -150,7 +151,7 @@ TEST_CASE("uniform load lumped at the particles: second-order convergence", "[be
   const auto m = test_material();
   const double G = m.E / (2 * (1 + m.nu));
   const double EI = m.E * s.I2;
-  const double q = 1e-6 * L / (L * L * L * L / (8 * EI));  // [N/m]
+  const double q = 1e-4 * L / (L * L * L * L / (8 * EI));  // [N/m]
   const double ref = q * L * L * L * L / (8 * EI) + q * L * L / (2 * G * s.As);
   std::vector<double> hs, errs;
   for (int n : {2, 4, 8, 16}) {

@@ -1,8 +1,8 @@
 // Rung `buoyancy` — the buoyancy force of randomly posed polyhedra equals rho_w g × the exact clipped volume.
 //
 // Claim: hydro::Buoyancy gives F = rho_w g V_s e_z and torque (c_b − x) × F, with V_s, c_b the volume and
-// centroid of the part of the posed polyhedron below z = z_w, for random convex polyhedra (boxes, prisms,
-// random hulls given as tetrahedra/octahedra) at random poses crossing the water plane, fully submerged and dry.
+// centroid of the part of the posed polyhedron below z = z_w, for random convex polyhedra (boxes, prisms of
+// random convex polygons, irregular octahedra) at random poses crossing the water plane, fully submerged and dry.
 // Independent reference (in this test): the polyhedron is fanned into tetrahedra from its vertex mean and each
 // tetrahedron is cut by the plane in closed form (0/4 vertices below: nothing/all; 1 below: the corner
 // tetrahedron; 3 below: whole minus the corner tetrahedron above; 2 below: a triangular prism, split into three

@@ -58,7 +58,8 @@ TEST_CASE("contact forces are bit-identical for 1 and 2 threads", "[contact][vor
     integrate::Simulation sim(std::move(vb.sys), sim_params(1e-4));
     for (int k = 0; k < 200; ++k) sim.step();
     x[t] = sim.system().state.x;
-    for (std::size_t i = 0; i < x[t].size(); ++i) x[t].push_back(sim.system().state.force[i]);
+    const auto& f = sim.system().state.force;
+    x[t].insert(x[t].end(), f.begin(), f.end());
   }
   omp_set_num_threads(2);
   REQUIRE(x[0].size() == x[1].size());

@@ -8,9 +8,10 @@
 //     (bisection to 2^-60, finite differences of a linear force exact to round-off; the 1e-6 margin covers the
 //     Jordan-block threshold used to separate rigid modes), for ζ = 0, 0.3, 0.75, 2.
 //  2. Power iteration gives ω_max of a free–free two-mass spring, sqrt(2k/m) (closed form), to 1e-8.
-//  3. Stepping confirms it: 0.98 dt_crit stays bounded for 20 000 steps (and the guard raises no false alarm,
-//     although the whole-step energy oscillates by (ω dt)²/4 ≈ 96 % there); 1.02 dt_crit is caught by the guard
-//     (InstabilityError naming the step and the particle) with the last good state finite.
+//  3. Stepping confirms it: 0.98 dt_crit stays bounded for 20 000 steps and the guard raises no false alarm,
+//     although the whole-step energy there swings between the shadow energy and 25× it (a²/(4 − a²) = 24,
+//     a = ω dt = 1.96; instability_guard.hpp); 1.02 dt_crit is caught by the guard at its first check
+//     (InstabilityError naming the step and the particle) with the last good state finite and unblown.
 //  4. A fixed dt above the estimate is refused with InputError on key "run.dt" naming both numbers, accepted
 //     with allow_unstable; dt = auto gives dt_safety × estimate.
 //  5. A non-finite force is reported (with the particle id) before the state used for checkpoints is corrupted.

@@ -10,6 +10,11 @@
 //      but no RESULT.h5; resuming from the checkpoint gives a result whose every /series, /snapshots and
 //      /shapes dataset is BIT-IDENTICAL to an uninterrupted run with the same thread count (2 here), for stops
 //      inside and on sampling intervals and with periodic checkpoints on.
+//      A System force term with a history (test term below) is restored from its checkpoint blob: without
+//      the restore the resumed run differs (checked), with it the result is bit-identical.
+//  (5) An InstabilityError (a test term that turns the force non-finite after step 150; the guard checks
+//      every 100 steps) ends the run with Status::unstable, a checkpoint of the last good state (step 100) whose
+//      series stop at that state, no result file and the ".part" kept.
 //  (4) A resume that changes the case (other than run.duration / threads / checkpoint settings) is refused with
 //      the key named.
 // Reference: an uninterrupted run of the same case (the oracle is the code itself: restart must be exact).
@@ -21,6 +26,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <cstring>
+#include <limits>
 
 #include "core/error.hpp"
 #include "io/case_reader.hpp"
@@ -28,6 +35,8 @@
 #include "io/hdf5_file.hpp"
 #include "io/result_layout.hpp"
 #include "io/run_driver.hpp"
+#include "core/force_term.hpp"
+#include "scene/scene_builder.hpp"
 
 using namespace ridgedem;
 namespace fs = std::filesystem;
@@ -135,6 +144,47 @@ void require_identical(const std::string& a, const std::string& b) {
     CHECK(mismatches == 0);
   }
 }
+
+/// A weak horizontal spring on body 0 whose stiffness depends on how often it has been evaluated: a force term
+/// with a history that must survive a checkpoint (the count is its history blob).
+class CountingSpring final : public ForceTerm {
+ public:
+  explicit CountingSpring(bool restore = true) : restore_(restore) {}
+  std::string name() const override { return "counting_spring"; }
+  void accumulate(const ForceContext&, ParticleState& s) override {
+    const double k = 2.0 * (1.0 + 0.1 * static_cast<double>(count_ % 7));
+    s.force[0].x() -= k * s.x[0].x();
+    s.force[0].y() -= k * s.x[0].y();
+    ++count_;
+  }
+  void add_to_ledger(EnergyLedger&) const override {}
+  std::vector<std::uint8_t> save_history() const override {
+    std::vector<std::uint8_t> b(sizeof count_);
+    std::memcpy(b.data(), &count_, sizeof count_);
+    return b;
+  }
+  void restore_history(const std::vector<std::uint8_t>& b) override {
+    if (restore_ && b.size() == sizeof count_) std::memcpy(&count_, b.data(), sizeof count_);
+  }
+
+ private:
+  std::int64_t count_ = 0;
+  bool restore_;
+};
+
+/// Makes the force on body 0 non-finite from step `from` on.
+class Blowup final : public ForceTerm {
+ public:
+  explicit Blowup(std::int64_t from) : from_(from) {}
+  std::string name() const override { return "blowup"; }
+  void accumulate(const ForceContext& ctx, ParticleState& s) override {
+    if (ctx.step >= from_) s.force[0].z() = std::numeric_limits<double>::quiet_NaN();
+  }
+  void add_to_ledger(EnergyLedger&) const override {}
+
+ private:
+  std::int64_t from_;
+};
 
 }  // namespace
 
@@ -286,4 +336,148 @@ TEST_CASE("a resume must continue the same case", "[io][checkpoint]") {
   const auto r4 = io::run_case(o4);
   REQUIRE(r4.status == io::RunReport::Status::completed);
   CHECK(r4.steps == 350);
+}
+
+TEST_CASE("force-term histories are checkpointed and restored", "[io][checkpoint]") {
+  TempDir d;
+  const std::string c = write_case(d, kCase);
+  const std::string ref = d.file("reference.h5");
+  auto o = options(c, ref);
+  o.add_terms = [](integrate::System& s) { s.terms.push_back(std::make_unique<CountingSpring>()); };
+  REQUIRE(io::run_case(o).status == io::RunReport::Status::completed);
+
+  for (const bool restore : {true, false}) {
+    DYNAMIC_SECTION("restore " << restore) {
+      const std::string out = d.file("run.h5");
+      auto o1 = options(c, out);
+      o1.add_terms = o.add_terms;
+      o1.interrupt_after_steps = 123;
+      const auto r1 = io::run_case(o1);
+      REQUIRE(r1.status == io::RunReport::Status::interrupted);
+      const auto cp = io::read_checkpoint(r1.checkpoint_path);
+      REQUIRE(cp.terms.size() == 1);
+      CHECK(cp.terms[0].name == "counting_spring");
+      auto o2 = options(c, out);
+      o2.add_terms = [restore](integrate::System& s) { s.terms.push_back(std::make_unique<CountingSpring>(restore)); };
+      o2.resume_path = r1.checkpoint_path;
+      REQUIRE(io::run_case(o2).status == io::RunReport::Status::completed);
+      const auto a = datasets(out), b = datasets(ref);
+      if (restore) {
+        require_identical(out, ref);
+      } else {
+        CHECK(a.at("/snapshots/6/x") != b.at("/snapshots/6/x"));  // the oracle can tell a lost history
+      }
+    }
+  }
+}
+
+TEST_CASE("an instability leaves a checkpoint of the last good state and no result", "[io][checkpoint]") {
+  TempDir d;
+  const std::string c = write_case(d, kCase);
+  const std::string out = d.file("run.h5");
+  auto o = options(c, out);
+  o.add_terms = [](integrate::System& s) { s.terms.push_back(std::make_unique<Blowup>(150)); };
+  const auto r = io::run_case(o);
+  REQUIRE(r.status == io::RunReport::Status::unstable);
+  INFO(r.message);
+  CHECK(r.message.find("last good state") != std::string::npos);
+  CHECK_FALSE(fs::exists(out));
+  CHECK(fs::exists(out + ".part"));
+  REQUIRE(fs::exists(r.checkpoint_path));
+  const auto cp = io::read_checkpoint(r.checkpoint_path);
+  CHECK(cp.reason == "instability");
+  CHECK(cp.sim.step == 100);
+  for (const auto& x : cp.state.force) CHECK(std::isfinite(x.z()));
+  REQUIRE(!cp.series.empty());
+  CHECK(cp.series.front().values.size() == 11);  // t = 0 .. 0.1
+  CHECK(cp.series.front().values.back() <= cp.sim.time);
+  CHECK(cp.snapshot_times.size() == 3);          // t = 0, 0.05, 0.1
+}
+
+TEST_CASE("bodies are placed by anchor and orientation (box, prism, OBJ)", "[io][scene]") {
+  // Exact placement: world = position + R (p - a), a = centroid or the shape's own origin; the OBJ holds two
+  // unit cubes, the second at x in [2, 3] (centroid (2.5, 0.5, 0.5)). Tolerance 1e-14: a few rotations of O(1)
+  // numbers in double precision.
+  TempDir d;
+  std::ofstream(d.file("cubes.obj")) << R"(o cubeA
+v 0 0 0
+v 1 0 0
+v 1 1 0
+v 0 1 0
+v 0 0 1
+v 1 0 1
+v 1 1 1
+v 0 1 1
+f 1 4 3 2
+f 5 6 7 8
+f 1 2 6 5
+f 2 3 7 6
+f 3 4 8 7
+f 4 1 5 8
+o cubeB
+v 2 0 0
+v 3 0 0
+v 3 1 0
+v 2 1 0
+v 2 0 1
+v 3 0 1
+v 3 1 1
+v 2 1 1
+f 9 12 11 10
+f 13 14 15 16
+f 9 10 14 13
+f 10 11 15 14
+f 11 12 16 15
+f 12 9 13 16
+)";
+  const std::string text = R"(
+[run]
+duration = 0.1
+[[body]]
+shape = "obj"
+obj_file = "cubes.obj"
+obj_object = "cubeB"
+anchor = "origin"
+position = [0.0, 0.0, -0.5]
+[[body]]
+shape = "obj"
+obj_file = "cubes.obj"
+obj_object = "cubeB"
+position = [1.0, 2.0, 3.0]
+[[body]]
+shape = "box"
+size = [2.0, 1.0, 0.5]
+anchor = "origin"
+position = [0.0, 0.0, 1.0]
+orientation_axis = [0.0, 0.0, 1.0]
+orientation_angle = 90.0
+[[body]]
+shape = "prism"
+polygon = [[0.0, 0.0], [3.0, 0.0], [0.0, 3.0]]
+thickness = 0.5
+anchor = "origin"
+orientation_axis = [0.0, 0.0, 1.0]
+orientation_angle = 180.0
+density = 1000.0
+)";
+  const auto spec = io::read_case_text(text, "<test>", d.path.string());
+  const auto built = scene::build_scene(spec);
+  const auto& s = built.system.state;
+  REQUIRE(s.size() == 4);
+  CHECK((s.x[0] - Vec3(2.5, 0.5, 0.0)).norm() < 1e-14);
+  CHECK((s.x[1] - Vec3(1.0, 2.0, 3.0)).norm() < 1e-14);
+  CHECK((s.x[2] - Vec3(0.0, 0.0, 1.0)).norm() < 1e-14);
+  CHECK((s.x[3] - Vec3(-1.0, -1.0, 0.0)).norm() < 1e-14);  // centroid (1, 1) rotated by 180 degrees
+  CHECK(s.mass[3] == Approx(1000.0 * 4.5 * 0.5).epsilon(1e-14));
+  // the posed box spans 1 m in x and 2 m in y after the 90-degree turn
+  const auto box = built.system.shapes->body[2].transformed(Pose{s.x[2], s.q[2]}).aabb();
+  CHECK((box.hi - box.lo - Vec3(1.0, 2.0, 0.5)).norm() < 1e-14);
+  CHECK(built.bodies[2].draft_estimate == Approx(0.93 * 0.5).epsilon(1e-14));
+  // an OBJ file with two objects needs obj_object
+  try {
+    scene::build_scene(io::read_case_text(text, "<test>", d.path.string(), {"body[1].obj_object=\"\""}));
+    FAIL("accepted");
+  } catch (const InputError& e) {
+    CHECK(e.key == "body[1].obj_object");
+  }
 }
