@@ -9,9 +9,13 @@
 //   SeparatedNoHint / SeparatedWithHint — rubble pairs whose AABBs overlap but which are separated, without
 //     and with the temporal-coherence hint filled by a previous call;
 //   ClipPrism — clip_by_plane of a rotated floe prism at the water line (buoyancy + wetted faces).
+// Counter min_ns: the fastest pass over all pairs of a case, ns per pair (the machine is shared; see BestPass).
 // Run: build/<dir>/bench/bench_overlap --benchmark_repetitions=3
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
+#include <limits>
 #include <vector>
 
 #include "../verification/geometry/random_polyhedra.hpp"
@@ -63,15 +67,41 @@ std::vector<Pair> rubble_pairs(bool separated) {
   return v;
 }
 
+// The machine is shared: besides Google Benchmark's averages, report `min_ns`, the fastest pass over the
+// whole set of pairs (ns per pair), which approximates the cost on an unloaded core (a pass takes tens of µs,
+// far below a scheduler time slice, so some passes run uninterrupted).
+class BestPass {
+ public:
+  explicit BestPass(std::size_t n) : n_(n), t0_(Clock::now()) {}
+  void tick(std::size_t k) {
+    if (k != 0) return;
+    const auto t1 = Clock::now();
+    if (started_) best_ = std::min(best_, std::chrono::duration<double, std::nano>(t1 - t0_).count() / n_);
+    started_ = true;
+    t0_ = t1;
+  }
+  void report(benchmark::State& state) const { state.counters["min_ns"] = best_; }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  std::size_t n_;
+  Clock::time_point t0_;
+  bool started_ = false;
+  double best_ = std::numeric_limits<double>::infinity();
+};
+
 void run_pairs(benchmark::State& state, std::vector<Pair>& pairs, bool use_hint) {
   std::size_t k = 0;
   Overlap o;
+  BestPass best(pairs.size());
   for (auto _ : state) {
     Pair& p = pairs[k];
     benchmark::DoNotOptimize(overlap(p.a, p.b, o, use_hint ? &p.hint : nullptr));
     benchmark::DoNotOptimize(o);
     if (++k == pairs.size()) k = 0;
+    best.tick(k);
   }
+  best.report(state);
   state.SetItemsProcessed(state.iterations());
 }
 
@@ -103,11 +133,14 @@ void ClipPrism(benchmark::State& state) {
   }
   std::size_t k = 0;
   PlaneClip c;
+  BestPass best(prisms.size());
   for (auto _ : state) {
     clip_by_plane(prisms[k], Vec3::UnitZ(), 0.0, c);
     benchmark::DoNotOptimize(c);
     if (++k == prisms.size()) k = 0;
+    best.tick(k);
   }
+  best.report(state);
   state.SetItemsProcessed(state.iterations());
 }
 

@@ -14,7 +14,7 @@ do for [s in 'S1 S4'] {
   set yrange [0:*]; set offsets 0, 0, graph 0.3, 0
   set arrow 1 from delta_II, graph 0 to delta_II, graph 1 nohead ls 3 front
   set key top left
-  plot for [i=2:6] D.'fig3_'.s.'/records.csv' u 1:i w l ls 1 title (i==2 ? 'simulations (5 repeats)' : ''), \
+  plot for [i=2:6] D.'fig3_'.s.'/records.csv' u 1:i w l ls 1 title (i==2 ? 'runs (5 repeats)' : ''), \
        D.'fig3_'.s.'/set_mean.csv' u 1:2 w l ls 2 title 'set mean', \
        NaN w l ls 3 title sprintf('phase change, δ = %.1f m', delta_II)
   unset arrow 1

@@ -78,7 +78,15 @@ Beam make_beam(const BondFace& face, const ParticleState& state, const BeamMater
 }
 
 namespace {
-inline double clamped_asin(double s) { return std::asin(std::clamp(s, -1.0, 1.0)); }
+/// asin with a short odd series for the small arguments of ice beams (|s| < 1e-2: the first omitted term,
+/// 35 s^9/1152, is < 3e-17 relative), std::asin otherwise (clamped against round-off beyond +-1).
+inline double clamped_asin(double s) {
+  if (std::abs(s) < 1e-2) {
+    const double s2 = s * s;
+    return s * (1.0 + s2 * (1.0 / 6.0 + s2 * (3.0 / 40.0 + s2 * (5.0 / 112.0))));
+  }
+  return std::asin(std::clamp(s, -1.0, 1.0));
+}
 }  // namespace
 
 BeamKinematics beam_kinematics(const Beam& bm, const Vec3& x1, const Quat& q1, const Vec3& x2, const Quat& q2) {

@@ -66,6 +66,7 @@ BeamSet::BeamSet(std::vector<Beam> beams, const ParticleState& state, const Beam
   frac_.assign(n, 0.0);
   flag_.assign(n, 0);
   onset_shares_.assign(n, Vec2::Zero());
+  fd_prev_.assign(n, NaturalForces{});
   events_.reserve(64);
 }
 
@@ -120,7 +121,13 @@ void BeamSet::accumulate(const ForceContext& ctx, ParticleState& s) {
     if (damp_on) {
       const NaturalForces r = deformation_rates(k, s.v[i], s.omega[i], s.v[j], s.omega[j]);
       fd = damping_forces(bm, r);
-      damp_[b] += ctx.dt * keep * dot(fd, r);
+      // Leapfrog work of a force applied at step m is dt f^m . (d'^{m-1/2} + d'^{m+1/2})/2; the rates seen now are
+      // d'^{n-1/2}, so book the second half of the previous step's work and the first half of this one's.
+      const NaturalForces fk = scaled_sum(fd, NaturalForces{}, keep);
+      damp_[b] += 0.5 * ctx.dt * (dot(fk, r) + dot(fd_prev_[b], r));
+      fd_prev_[b] = fk;
+    } else {
+      fd_prev_[b] = NaturalForces{};
     }
     loads_[b] = end_loads(k, scaled_sum(fe, fd, keep));
     stored_[b] = keep * U0;

@@ -9,7 +9,9 @@
 // Nothing is allocated per step except the failure log when events occur.
 //
 // Energy (added by add_to_ledger, cumulative): beam_elastic = sum (1 - D) U0 over intact and softening beams;
-// beam_damping = sum dt (1 - D) f_d . d' (power of the damping forces at the lagged velocities, first order in dt);
+// beam_damping = the leapfrog work of the damping forces, dt f_d^m . (d'^{m-1/2} + d'^{m+1/2})/2 for the force
+// applied at step m, booked half at step m and half at step m+1 (so the ledger matches the central-difference
+// energy to O(dt^2) for a constant dt; the last half step is booked on the next call);
 // fracture = the damage dissipation of softening_law.hpp (exact on proportional paths).
 //
 // Contact coupling (model.md §1.2.7): a pair joined by an intact beam is excluded from contact; from the onset of
@@ -107,6 +109,7 @@ class BeamSet final : public ForceTerm {
   std::vector<double> stored_, damp_, frac_;
   std::vector<std::uint8_t> flag_;
   std::vector<Vec2> onset_shares_;
+  std::vector<NaturalForces> fd_prev_;  ///< (1 - D) damping natural forces of the previous step
   std::vector<BondEvent> events_;
 };
 

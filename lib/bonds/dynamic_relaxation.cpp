@@ -74,7 +74,7 @@ RelaxationResult relax(ParticleState& s, BeamSet& beams, const RelaxationProblem
   std::vector<Vec3> save_v = s.v, save_w = s.omega;
 
   RelaxationResult res;
-  res.roundoff_floor = 2.0 * std::numeric_limits<double>::epsilon() * xmax * std::sqrt(s2);
+  res.roundoff_floor = 0.5 * std::numeric_limits<double>::epsilon() * xmax * std::sqrt(s2);
   double ke_prev = 0.0;
   ForceContext ctx;
   ctx.dt = 1.0;

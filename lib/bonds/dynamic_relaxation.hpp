@@ -13,7 +13,7 @@
 // loads together with the reactions on the fixed DOFs (so displacement-controlled problems have a reference
 // too). length_scale (default: mean L0) converts moments to forces. The residual cannot drop below the round-off
 // of the beam forces, ~ eps |x| k per particle (positions are absolute), so a relaxation also counts as converged
-// when || r || <= roundoff_floor = 2 eps max|x| sqrt(sum_p S_p^2), S_p the Gershgorin stiffness bound of
+// when || r || <= roundoff_floor = eps/2 max|x| sqrt(sum_p S_p^2), S_p the Gershgorin stiffness bound of
 // particle p (reported in the result; use loads well above it, or a coarser tolerance, to make it irrelevant).
 //
 // Fixed DOFs: particles that are not Motion::free are fixed entirely; `fixed` optionally adds per-particle world

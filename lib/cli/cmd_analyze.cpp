@@ -51,7 +51,8 @@ const char* kUsage =
     "  --phase-criterion C     initial_slope (default): first interval after the steepest with |slope| <\n"
     "                          fraction x steepest slope; relative_change: |slope| x interval < fraction x F\n"
     "  --phase-fraction F      the criterion's fraction (default 0.15)\n"
-    "  --phase-start D         impose the start of phase II [m] instead of detecting it\n"
+    "  --phase-start D         impose the start of phase II [m, at the analysed scale: 40 FS, 4 LS] instead of\n"
+    "                          detecting it (Fig. 7 uses delta > 40 m at full scale)\n"
     "  --grid-step D           step of the common delta grid [m] (default: finest median spacing)\n"
     "  --h H                   ice thickness [m] for records that lack it\n"
     "  --ridge-length L        ridge length [m] for records that lack it\n"
@@ -375,6 +376,12 @@ std::string fit_json(const FitResult& f, const std::string& unit_a) {
 }
 
 void analyse_thickness(const std::vector<RunRecord>& runs, const Options& o, const fs::path& out) {
+  // F_II/L scales with lambda^2: points of different scales cannot share one fit.
+  for (const auto& r : runs)
+    if (std::abs(r.force.meta.lambda - runs.front().force.meta.lambda) > 1e-12 * runs.front().force.meta.lambda)
+      throw InputError("lambda", g(runs.front().force.meta.lambda) + " (" + runs.front().force.meta.source + ") and " +
+                                     g(r.force.meta.lambda) + " (" + r.force.meta.source + ")",
+                       "runs at different scales in one thickness ensemble; add --upscale");
   std::vector<ThicknessPoint> pts;
   for (const auto& r : runs) pts.push_back(thickness_point(r.force, phase_options(o, r.force.meta.lambda / o.lambda)));
   std::vector<double> h, q;

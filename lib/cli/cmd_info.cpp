@@ -46,7 +46,26 @@ void print_case(const std::string& path, const std::vector<std::string>& overrid
   scene::BuiltScene built = scene::build_scene(spec);
   std::cout << "\n# ---- derived\n";
   std::cout << std::setprecision(6);
-  for (std::size_t i = 0; i < built.bodies.size(); ++i) {
+  if (built.ridging) {
+    const auto& rs = *built.ridging;
+    const auto& p = rs.params;
+    std::size_t kin = rs.pusher.size();
+    std::cout << "ridging: " << rs.floe.size() << " ice particles (" << kin << " in the kinematic rear strip), "
+              << rs.n_beams << " beams, " << rs.side.size() << " side floes, 1 rigid floe\n"
+              << "  h = " << p.h << " m, cell size d = " << p.cell_size << " m (mean neighbour distance "
+              << rs.tessellation.mean_neighbour_distance << " m, Lloyd " << rs.tessellation.lloyd_iterations
+              << " iterations" << (rs.tessellation.converged ? "" : ", NOT converged") << ")\n"
+              << "  rigid floe thickness " << p.rigid_thickness << " m, front edge at x = " << rs.rigid_front_x
+              << " m (bottom corner at " << rs.rigid_bottom_front_x << " m)\n"
+              << "  G_f = " << p.material.G_f << " J/m^2, tau_f = " << p.material.tau_f << " Pa, contact k_V = "
+              << p.contact.k_v << " N/m^3, A_ref = " << p.contact.a_ref << " m^2\n";
+    // Similarity numbers (paper Eq. 1) with l = h and rho = rho_i.
+    const double g = spec.gravity.g;
+    std::cout << "  Froude number Fr = v/sqrt(g h) = " << p.velocity / std::sqrt(g * p.h)
+              << ", Cauchy number Ca = rho_i v^2 / E = " << p.ice_density * p.velocity * p.velocity / p.material.E
+              << "\n  pushed distance at the end delta = v * duration = " << p.velocity * spec.run.duration << " m\n";
+  }
+  for (std::size_t i = 0; i < spec.bodies.size() && i < built.bodies.size(); ++i) {
     const auto& b = built.bodies[i];
     std::cout << b.name << ": " << motion_name(spec.bodies[i].motion) << ", volume " << b.volume << " m^3, mass "
               << b.mass << " kg, z from " << b.bottom << " to " << b.top << " m";

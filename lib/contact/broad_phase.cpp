@@ -25,7 +25,7 @@ bool BroadPhase::update(const ParticleState& s, const geometry::PosedShapes& sha
   const std::size_t n = s.size();
   if (!dirty_ && x0_.size() == n) {
     double dmax = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : dmax)
+#pragma omp parallel for schedule(static) reduction(max : dmax) if (n > 4096)
     for (std::size_t k = 0; k < n; ++k) {
       const Quat dq = s.q[k] * q0_[k].conjugate();
       const double d = (s.x[k] - x0_[k]).norm() + 2.0 * radius_[k] * dq.vec().norm();
@@ -142,7 +142,7 @@ void BroadPhase::rebuild(const ParticleState& s, const geometry::PosedShapes& sh
         cell_start_[0] = 0;
       }
     }
-#pragma omp parallel
+#pragma omp parallel if (small_.size() > 256)
     {
       auto& out = thread_pairs_[omp_get_thread_num()];
 #pragma omp for schedule(dynamic, 64)
@@ -165,7 +165,7 @@ void BroadPhase::rebuild(const ParticleState& s, const geometry::PosedShapes& sh
 
   // Large bodies against everything (each large-large pair once).
   const std::int32_t nl = static_cast<std::int32_t>(large_.size());
-#pragma omp parallel
+#pragma omp parallel if (large_.size() * (small_.size() + large_.size()) > 4096)
   {
     auto& out = thread_pairs_[omp_get_thread_num()];
 #pragma omp for schedule(dynamic, 1)

@@ -57,7 +57,7 @@ void ContactModel::accumulate(const ForceContext& ctx, ParticleState& s) {
   results_.resize(recs.size());
 
   std::size_t tests = 0;
-#pragma omp parallel for schedule(dynamic, 32) reduction(+ : tests)
+#pragma omp parallel for schedule(dynamic, 32) reduction(+ : tests) if (np > 64)
   for (std::int64_t k = 0; k < np; ++k) {
     ContactRecord& rec = recs[k];
     const std::int32_t i = key_first(rec.key), j = key_second(rec.key);
@@ -79,7 +79,7 @@ void ContactModel::accumulate(const ForceContext& ctx, ParticleState& s) {
   }
   narrow_tests_ = tests;
 
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > 2048)
   for (std::int64_t p = 0; p < static_cast<std::int64_t>(n); ++p) {
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
     for (std::int32_t e = gather_start_[p]; e < gather_start_[p + 1]; ++e) {

@@ -94,10 +94,17 @@ void sort_cap_by_angle(const ClipMesh& m, const Vec3& n, std::uint8_t* cap, int 
   }
 }
 
+// Scalar on purpose: the loops run a handful of iterations, where GCC's vectorised versions only add overhead.
+#if defined(__GNUC__) && !defined(__clang__)
+#define RIDGEDEM_SCALAR_LOOPS __attribute__((optimize("no-tree-vectorize")))
+#else
+#define RIDGEDEM_SCALAR_LOOPS
+#endif
+
 // Clips `in` by the half-space of plane `pl` (normal n) given the vertex distances s (signed, outward) and
 // writes `out`.
-// Scalar on purpose: the loops are a handful of iterations long, where vectorised code only adds overhead.
-__attribute__((optimize("no-tree-vectorize"))) ClipResult clip_mesh(const ClipMesh& in, const double* s, double eps, const Vec3& n, int pl, ClipMesh& out) {
+RIDGEDEM_SCALAR_LOOPS ClipResult clip_mesh(const ClipMesh& in, const double* s, double eps, const Vec3& n, int pl,
+                                           ClipMesh& out) {
   // Class of every vertex, once: +1 outside, 0 on the plane, −1 inside; code = the same as a bit (4, 2, 1).
   std::array<signed char, ClipMesh::kMaxV> cls;
   std::array<std::uint8_t, ClipMesh::kMaxV> code;

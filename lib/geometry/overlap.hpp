@@ -31,7 +31,11 @@ struct OverlapHint {
   std::uint8_t flags = 0;
 };
 
-/// Computes the overlap of world-posed polyhedra a and b. Returns true if V > 0.
+/// Computes the overlap of world-posed polyhedra a and b. Returns true if V > 0; otherwise `out` is all zero
+/// (separated or touching pairs have V = 0 and S = 0). A vertex within 32 ulps × (pair size + coordinate
+/// magnitude) of a plane counts as lying on it, so overlaps thinner than that (~1e-14 of the size near the
+/// origin) are reported as touching. With a hint, the stored separating face is tested first; the hint is
+/// updated on every call (the separating face found, or −1 when overlapping).
 bool overlap(const ConvexPolyhedron& a, const ConvexPolyhedron& b, Overlap& out, OverlapHint* hint = nullptr);
 
 }  // namespace ridgedem::geometry

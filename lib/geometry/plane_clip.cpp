@@ -25,37 +25,48 @@ namespace {
 // On-plane tolerance in units of double round-off times (body size + distance from the world origin).
 constexpr double kOnPlaneUlps = 32.0;
 
-// Accumulates the fan of polygon `q[0..m)` (relative coordinates) into the tetrahedral volume (×6) and first
-// moment (×24) about the apex at `apex`, and the polygon's area and first moment of area along `n`.
+// Sums over a planar polygon q[0..m) lying in a plane with unit normal n, relative to `apex`: twice its area
+// (signed along n), six times its first moment of area, and six times the volume and 24 times the first moment
+// of the pyramid from the apex over it (volume A h / 3, centroid at 3/4 of the way to the polygon centroid,
+// h = n·(q0 − apex)).
 struct PolygonSums {
   double vol6 = 0.0;
   Vec3 mom24 = Vec3::Zero();
-  double area2 = 0.0;           // 2 × area (signed along the face normal)
-  Vec3 amom6 = Vec3::Zero();    // 6 × first moment of area
+  double area2 = 0.0;
+  Vec3 amom6 = Vec3::Zero();
 };
 
 void polygon_sums(const Vec3* q, int m, const Vec3& apex, const Vec3& n, PolygonSums& s) {
   if (m < 3) return;
-  const Vec3 a = q[0] - apex;
-  for (int k = 1; k + 1 < m; ++k) {
-    const Vec3 b = q[k] - apex, c = q[k + 1] - apex;
-    const Vec3 cr = (b - a).cross(c - a);
-    const double v6 = a.dot(cr);  // = a·(b×c)
-    const Vec3 sum = a + b + c;
-    s.vol6 += v6;
-    s.mom24 += v6 * sum;
-    const double a2 = n.dot(cr);
-    s.area2 += a2;
-    s.amom6 += a2 * sum;  // relative to apex; shifted back by the caller
+  const Vec3 p0 = q[0] - apex;
+  double a2 = 0.0;
+  Vec3 q6 = Vec3::Zero();
+  Vec3 e1 = q[1] - q[0];
+  for (int k = 2; k < m; ++k) {
+    const Vec3 e2 = q[k] - q[0];
+    const double t = n.dot(e1.cross(e2));
+    a2 += t;
+    q6 += t * (e1 + e2);
+    e1 = e2;
   }
+  q6 += (3.0 * a2) * p0;
+  const double h = n.dot(p0);
+  s.vol6 += a2 * h;
+  s.mom24 += h * q6;
+  s.area2 += a2;
+  s.amom6 += q6;
 }
 
 }  // namespace
 
 void clip_by_plane(const ConvexPolyhedron& p, const Vec3& n, double d, PlaneClip& out) {
   const int nv = p.num_vertices(), nf = p.num_faces();
-  out = PlaneClip{};
-  for (int f = 0; f < ConvexPolyhedron::kMaxFaces; ++f) out.face_centroid_below[f].setZero();
+  out.volume_below = out.volume_above = out.cut_area = 0.0;
+  out.centroid_below = out.centroid_above = out.cut_centroid = Vec3::Zero();
+  for (int f = 0; f < nf; ++f) {  // entries >= num_faces() are unused (plane_clip.hpp)
+    out.face_area_below[f] = 0.0;
+    out.face_centroid_below[f].setZero();
+  }
   if (nv == 0) return;
 
   // Local frame: exact shift to a grid point near the vertex mean.

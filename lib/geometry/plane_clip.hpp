@@ -20,6 +20,12 @@ struct PlaneClip {
 };
 
 /// Splits `p` by the plane n·x = d (|n| = 1). Fully-below / fully-above polyhedra are handled exactly.
+/// Vertices within 32 ulps × (body size + coordinate magnitude) of the plane count as lying on it (classified
+/// once, so a plane through vertices, edges or a face gives an exact split, never slivers or NaN). Conventions
+/// at the degenerate limits: a face lying in the plane belongs to both closed half-spaces (its full area is
+/// reported in face_area_below) and is the cut polygon; a part of zero volume reports the whole body's centroid;
+/// cut_centroid is the projection of the body's vertex mean onto the plane when the cut area is zero.
+/// Cost: see bench/bench_overlap.cpp (ClipPrism).
 void clip_by_plane(const ConvexPolyhedron& p, const Vec3& n, double d, PlaneClip& out);
 
 }  // namespace ridgedem::geometry

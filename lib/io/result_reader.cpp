@@ -63,9 +63,9 @@ std::string attr_string(hid_t obj, const char* name, const std::string& path) {
     s << attr_double(obj, name, path);
     return s.str();
   }
+  // Read with the file's own string type (its character set and padding; HDF5 does not convert ASCII <-> UTF-8).
   if (H5Tis_variable_str(t.id) > 0) {
-    Handle mt(H5Tcopy(H5T_C_S1), H5Tclose);
-    H5Tset_size(mt.id, H5T_VARIABLE);
+    Handle mt(H5Tcopy(t.id), H5Tclose);
     char* buf = nullptr;
     if (H5Aread(a.id, mt.id, &buf) < 0) fail(path, std::string("cannot read attribute ") + name);
     std::string s = buf ? buf : "";
@@ -73,10 +73,8 @@ std::string attr_string(hid_t obj, const char* name, const std::string& path) {
     return s;
   }
   const std::size_t n = H5Tget_size(t.id);
-  std::string s(n, '\0');
-  Handle mt(H5Tcopy(H5T_C_S1), H5Tclose);
-  H5Tset_size(mt.id, n);
-  if (H5Aread(a.id, mt.id, s.data()) < 0) fail(path, std::string("cannot read attribute ") + name);
+  std::string s(n + 1, '\0');
+  if (H5Aread(a.id, t.id, s.data()) < 0) fail(path, std::string("cannot read attribute ") + name);
   s.resize(std::strlen(s.c_str()));
   return s;
 }

@@ -207,6 +207,30 @@ void ResultWriter::write_snapshot(const SnapshotView& s) {
   m.snapshot_times.push_back(s.time);
 }
 
+void ResultWriter::write_group(const GroupData& gd) {
+  Impl& m = *impl_;
+  if (h5::exists(m.file, gd.path)) h5::remove(m.file, gd.path);
+  // Create the parents one by one.
+  std::string partial;
+  std::size_t pos = 1;
+  while ((pos = gd.path.find('/', pos)) != std::string::npos) {
+    partial = gd.path.substr(0, pos);
+    if (!h5::exists(m.file, partial)) h5::create_group(m.file, partial);
+    ++pos;
+  }
+  h5::Id g = h5::create_group(m.file, gd.path);
+  for (const auto& [k, v] : gd.attrs) h5::write_attr(g, k, v);
+  for (const auto& d : gd.datasets) {
+    std::vector<hsize_t> dims(d.dims.begin(), d.dims.end());
+    if (dims.empty()) dims = {static_cast<hsize_t>(d.values.size())};
+    h5::write_dataset(g, d.name, d.values.data(), dims);
+    if (!d.unit.empty()) {
+      h5::Id ds(H5Dopen2(g, d.name.c_str(), H5P_DEFAULT));
+      h5::write_attr(ds, "unit", d.unit);
+    }
+  }
+}
+
 void ResultWriter::flush() {
   if (impl_->file.valid()) H5Fflush(impl_->file, H5F_SCOPE_GLOBAL);
 }
@@ -244,6 +268,7 @@ void ResultWriter::finish(const RunMeta& meta, double wall_time_s, std::int64_t 
     h5::write_attr(g, "steps", steps);
     h5::write_attr(g, "dt", dt);
     h5::write_attr(g, "run_token", m.token);
+    for (const auto& [k, v] : meta.extra) h5::write_attr(g, k, v);
   }
   {
     h5::Id g = h5::exists(m.file, layout::kSeries) ? h5::open_group(m.file, layout::kSeries)

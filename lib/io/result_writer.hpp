@@ -28,6 +28,20 @@ struct RunMeta {
   std::uint64_t seed = 0;
   int threads = 1;
   std::string case_source;  ///< path of the case file as given
+  std::vector<std::pair<std::string, double>> extra;  ///< further numeric /meta attributes (h, ridge_length, ...)
+};
+
+/// A group of float64 datasets with numeric attributes (e.g. /profiles/<k>, /failures), written whole.
+struct GroupData {
+  struct Dataset {
+    std::string name;
+    std::vector<double> values;        ///< row-major
+    std::vector<std::uint64_t> dims;   ///< empty = 1-D of values.size()
+    std::string unit;
+  };
+  std::string path;  ///< absolute, e.g. "/profiles/3"; parents are created
+  std::vector<std::pair<std::string, double>> attrs;
+  std::vector<Dataset> datasets;
 };
 
 /// One scalar series column.
@@ -69,6 +83,8 @@ class ResultWriter {
   /// Appends one row; `values` in column order (same length as the columns).
   void append_series(const std::vector<double>& values);
   void write_snapshot(const SnapshotView& s);
+  /// Writes (or replaces) a group of datasets in the partial file.
+  void write_group(const GroupData& g);
   /// Flushes the partial file to disk (called when a checkpoint is written).
   void flush();
   /// Writes /meta and /series, closes, renames to the final name and writes the XDMF. wall_time_s: total.

@@ -14,6 +14,8 @@
 #include "io/case_reader.hpp"
 #include "io/checkpoint.hpp"
 #include "io/result_writer.hpp"
+#include "io/result_layout.hpp"
+#include "scene/ridge_probe.hpp"
 #include "scene/scene_builder.hpp"
 
 namespace ridgedem::io {
@@ -27,21 +29,87 @@ using Clock = std::chrono::steady_clock;
 const std::vector<std::string> kResumeMutable = {"run.duration", "run.threads", "output.checkpoint_every",
                                                  "output.checkpoint_wall_interval", "output.checkpoint_file"};
 
-std::vector<SeriesColumn> series_columns() {
+std::vector<SeriesColumn> series_columns(bool ridging) {
   std::vector<SeriesColumn> c = {{"time", "s", {}}, {"step", "1", {}}};
   for (const char* e : {"E_kinetic", "E_gravity_potential", "E_buoyancy_potential", "E_beam_elastic",
                         "E_contact_elastic", "E_work_in", "E_beam_damping", "E_fracture", "E_contact_viscous",
                         "E_contact_plastic", "E_contact_friction", "E_drag", "E_stored", "E_dissipated", "E_balance"})
     c.push_back({e, "J", {}});
+  if (ridging) {
+    // Ridging measurements (scene/ridge_probe.hpp; cases/README.md).
+    c.push_back({"delta", "m", {}});
+    c.push_back({"F", "N", {}});
+    c.push_back({"pusher_force", "N", {}});
+    c.push_back({"n_contacts", "1", {}});
+    c.push_back({"n_broken", "1", {}});
+    c.push_back({"n_softening", "1", {}});
+    c.push_back({"D", "m", {}});
+    c.push_back({"W", "m", {}});
+  }
   return c;
 }
 
-std::vector<double> series_row(const integrate::Simulation& sim) {
+std::vector<double> series_row(const integrate::Simulation& sim, const scene::RidgingScene* rs,
+                               const scene::RidgeProbe* probe) {
   const EnergyLedger e = sim.ledger();
-  return {sim.time(), static_cast<double>(sim.step_index()), e.kinetic, e.gravity_potential, e.buoyancy_potential,
-          e.beam_elastic, e.contact_elastic, e.work_in, e.beam_damping, e.fracture, e.contact_viscous,
-          e.contact_plastic, e.contact_friction, e.drag, e.stored(), e.dissipated(),
-          e.stored() + e.dissipated() - e.work_in};
+  std::vector<double> row = {sim.time(), static_cast<double>(sim.step_index()), e.kinetic, e.gravity_potential,
+                             e.buoyancy_potential, e.beam_elastic, e.contact_elastic, e.work_in, e.beam_damping,
+                             e.fracture, e.contact_viscous, e.contact_plastic, e.contact_friction, e.drag, e.stored(),
+                             e.dissipated(), e.stored() + e.dissipated() - e.work_in};
+  if (rs) {
+    const ParticleState& s = sim.system().state;
+    std::size_t broken = 0, softening = 0;
+    for (std::size_t b = 0; b < rs->beams->size(); ++b) {
+      broken += rs->beams->state(b) == bonds::BondState::broken;
+      softening += rs->beams->state(b) == bonds::BondState::softening;
+    }
+    const scene::RidgeProfile prof = probe->profile(s, *sim.system().shapes, sim.time());
+    row.insert(row.end(), {probe->delta(sim.time()), probe->ridging_force(s), probe->pusher_force(s),
+                           static_cast<double>(rs->contact->carrying_contacts()), static_cast<double>(broken),
+                           static_cast<double>(softening), prof.D, prof.W});
+  }
+  return row;
+}
+
+GroupData profile_group(std::size_t k, const scene::RidgeProfile& p) {
+  GroupData g;
+  g.path = std::string(layout::kProfiles) + "/" + std::to_string(k);
+  g.attrs = {{"delta", p.delta}, {"D", p.D}, {"W", p.W}};
+  const std::uint64_t nb = p.x.size();
+  std::vector<double> top, bottom;
+  for (int l = 0; l < 3; ++l) {
+    top.insert(top.end(), p.top[l].begin(), p.top[l].end());
+    bottom.insert(bottom.end(), p.bottom[l].begin(), p.bottom[l].end());
+  }
+  g.datasets.push_back({"x", p.x, {}, "m"});
+  g.datasets.push_back({"line_y", std::vector<double>(p.line_y.begin(), p.line_y.end()), {}, "m"});
+  g.datasets.push_back({"top", top, {3, nb}, "m"});
+  g.datasets.push_back({"bottom", bottom, {3, nb}, "m"});
+  return g;
+}
+
+GroupData failure_group(const scene::RidgingScene& rs) {
+  GroupData g;
+  g.path = layout::kFailures;
+  std::vector<double> t, delta, beam, x, y, z, mode, kind, ts, ss;
+  for (const auto& e : rs.beams->events()) {
+    t.push_back(e.time);
+    delta.push_back(rs.params.velocity * e.time);
+    beam.push_back(e.beam);
+    x.push_back(e.position.x());
+    y.push_back(e.position.y());
+    z.push_back(e.position.z());
+    mode.push_back(static_cast<double>(e.mode));
+    kind.push_back(static_cast<double>(e.kind));
+    ts.push_back(e.tension_share);
+    ss.push_back(e.shear_share);
+  }
+  g.attrs = {{"count", static_cast<double>(t.size())}};
+  g.datasets = {{"time", t, {}, "s"},         {"delta", delta, {}, "m"}, {"beam", beam, {}, "1"},
+                {"x", x, {}, "m"},            {"y", y, {}, "m"},         {"z", z, {}, "m"},
+                {"mode", mode, {}, "1"},      {"kind", kind, {}, "1"},   {"tension_share", ts, {}, "1"},
+                {"shear_share", ss, {}, "1"}};
+  return g;
 }
 
 /// Sample index of time t for interval I: floor((t + dt/2) / I).
@@ -115,6 +183,12 @@ RunReport run_case(const RunOptions& opt) {
 
   scene::BuiltScene built = scene::build_scene(spec);
   if (opt.add_terms) opt.add_terms(built.system);
+  const scene::RidgingScene* rs = built.ridging ? &*built.ridging : nullptr;
+  std::optional<scene::RidgeProbe> probe;
+  if (rs) {
+    probe.emplace(*rs, spec.ridging->profile_bin, spec.ridging->profile_bin);
+    rs->coupling->set_exposed_faces(&built.system.exposed_faces);  // so that a restore fills the drag mask
+  }
   const std::vector<std::int32_t> shape_of_body = built.system.state.shape;
   const std::vector<geometry::ConvexPolyhedron> shapes = built.system.shapes->body;
   std::optional<integrate::Simulation> simopt;
@@ -138,6 +212,7 @@ RunReport run_case(const RunOptions& opt) {
     simopt.emplace(std::move(built.system), scene::simulation_params(spec));
   }
   integrate::Simulation& sim = *simopt;
+  if (rs) rs->coupling->set_exposed_faces(&sim.system().exposed_faces);
   const double dt = sim.dt();
   const double duration = spec.run.duration;
   report.dt = dt;
@@ -149,7 +224,7 @@ RunReport run_case(const RunOptions& opt) {
     writer = ResultWriter::reopen(out, shapes, shape_of_body, cp->series, cp->snapshot_times, spec.output.vertices,
                                   spec.output.xdmf, token);
   else
-    writer = std::make_unique<ResultWriter>(out, shapes, shape_of_body, series_columns(), spec.output.vertices,
+    writer = std::make_unique<ResultWriter>(out, shapes, shape_of_body, series_columns(rs != nullptr), spec.output.vertices,
                                             spec.output.xdmf, token);
 
   std::int64_t next_series = cp ? cp->next_series : 0;
@@ -158,7 +233,23 @@ RunReport run_case(const RunOptions& opt) {
   const double snapshot_interval = spec.output.snapshot_interval;
   std::vector<Vec3> v_sync, w_sync;
 
-  auto take_series = [&]() { writer->append_series(series_row(sim)); };
+  auto take_series = [&]() { writer->append_series(series_row(sim, rs, probe ? &*probe : nullptr)); };
+  // Ridge profiles at the requested pushed distances: taken at the first step with delta >= the request and
+  // written at once; on resume the next request follows from the current delta.
+  std::size_t next_profile = 0;
+  const std::vector<double> profile_delta = rs ? spec.ridging->profile_delta : std::vector<double>{};
+  if (rs)
+    while (next_profile < profile_delta.size() && profile_delta[next_profile] < probe->delta(sim.time()) &&
+           sim.step_index() > 0)
+      ++next_profile;
+  auto take_profiles = [&]() {
+    if (!rs) return;
+    const double d = probe->delta(sim.time());
+    while (next_profile < profile_delta.size() && d >= profile_delta[next_profile]) {
+      writer->write_group(profile_group(next_profile, probe->profile(sim.system().state, *sim.system().shapes, sim.time())));
+      ++next_profile;
+    }
+  };
   auto take_snapshot = [&]() {
     const ParticleState& s = sim.system().state;
     v_sync.resize(s.size());
@@ -172,6 +263,7 @@ RunReport run_case(const RunOptions& opt) {
   };
   auto sample = [&]() {
     const double t = sim.time();
+    take_profiles();
     if (series_interval <= 0.0) {
       take_series();
       next_series = sim.step_index() + 1;
@@ -317,6 +409,16 @@ RunReport run_case(const RunOptions& opt) {
   meta.seed = spec.run.seed;
   meta.threads = threads;
   meta.case_source = spec.source;
+  if (rs) {
+    meta.extra = {{layout::kAttrH, rs->params.h},
+                  {layout::kAttrRidgeLength, rs->params.floe_width},
+                  {layout::kAttrRigidThickness, rs->params.rigid_thickness},
+                  {"velocity", rs->params.velocity},
+                  {"cell_size", rs->params.cell_size},
+                  {"particles", static_cast<double>(sim.system().state.size())},
+                  {"beams", static_cast<double>(rs->n_beams)}};
+    writer->write_group(failure_group(*rs));
+  }
   report.wall_time_s = wall();
   writer->finish(meta, report.wall_time_s, sim.step_index(), dt);
   std::error_code ec;

@@ -331,7 +331,15 @@ void Schema::resolve(CaseValues& values) const {
   for (const auto& sec : sections_) {
     auto& tables = values.sections[sec.name];
     if (!sec.array) {
-      if (tables.empty()) tables.emplace_back();
+      if (tables.empty()) {
+        const bool implied = !sec.implied_by.empty() && values.sections.count(sec.implied_by) &&
+                             !values.sections[sec.implied_by].empty();
+        if (sec.optional && !implied) {
+          values.sections.erase(sec.name);
+          continue;
+        }
+        tables.emplace_back();
+      }
       if (tables.size() > 1) throw InputError(sec.name, "[[" + sec.name + "]]", "expected a single [" + sec.name + "] table");
     } else if (static_cast<int>(tables.size()) < sec.min_count) {
       throw InputError(sec.name, "(none)", "at least " + std::to_string(sec.min_count) + " [[" + sec.name +
@@ -388,9 +396,14 @@ std::string Schema::markdown() const {
     o << "| key | type | default | allowed / range | unit | dimension | description |\n";
     o << "|---|---|---|---|---|---|---|\n";
     for (const KeyDef* k : keys_of(sec.name)) {
-      std::string def = std::holds_alternative<std::monostate>(k->default_value)
-                            ? (k->required ? "**required**" : "(none)")
-                            : "`" + format_value(k->default_value) + "`";
+      std::string def;
+      if (std::holds_alternative<std::monostate>(k->default_value)) {
+        def = k->required ? "**required**" : "(none)";
+      } else {
+        def = "`";
+        def += format_value(k->default_value);
+        def += "`";
+      }
       std::string allowed;
       if (!k->allowed.empty()) allowed = words(k->allowed);
       std::string r = range_text(*k);
@@ -462,10 +475,20 @@ Schema make_schema() {
        "Still water with a flat surface at z = level: buoyancy (clip at the surface) and quadratic face drag "
        "(model.md §5)."},
       {"gravity", false, 0, "Uniform gravity g·direction acting at every centroid."},
-      {"body", true, 1,
+      {"body", true, 0,
        "One rigid convex body per table. Its mass and inertia follow from the shape and density (exact polyhedral "
        "mass properties); the body frame is its principal frame at the centroid."},
       {"output", false, 0, "What is written to the result file, and when checkpoints are written."},
+      {"ridging", false, 0,
+       "The ridging experiment of the paper §2.2 (scene/ridging_setup.hpp): a tessellated, bonded floe pushed by a "
+       "kinematic rear strip against a fixed rigid floe with an undercut 30° edge, between fixed side floes. "
+       "Needs [ice]; [contact] is optional (defaults). A case has [ridging] or at least one [[body]].",
+       true},
+      {"ice", false, 0, "Material of the deformable ice: density, elasticity, strength, fracture energy, beam models "
+                        "(bonds/, model.md §2–3).", true},
+      {"contact", false, 0, "Polyhedral contact (contact/, model.md §4): force law, stiffness, damping, plastic "
+                            "limit, friction. Used with [ridging] (present with its defaults when omitted).", true,
+       "ridging"},
   };
 
   std::vector<KeyDef> k;
@@ -593,6 +616,139 @@ Schema make_schema() {
                       "write RESULT.xdmf beside the result so ParaView shows the bodies over time"));
     k.push_back(typed(ValueType::boolean, "output", "vertices", true,
                       "store world vertex positions in every snapshot (needed by the XDMF file)"));
+  }
+
+  // [ridging]
+  {
+    auto req_len = [&](const char* name, const char* doc) {
+      KeyDef d = number("ridging", name, Value{}, "m", kLength, doc);
+      k.push_back(positive(d));
+    };
+    auto ratio = [&](const char* sec, const char* name, double def, const char* doc, bool pos = true) {
+      KeyDef d = number(sec, name, def, "", kNone, doc);
+      k.push_back(pos ? positive(d) : nonneg(d));
+    };
+    req_len("h", "thickness h of the deformable ice [P Table 1]");
+    req_len("floe_length", "length L_f of the deformable floe along x (18–25 m at lab scale [P Table 2])");
+    req_len("floe_width", "width of the deformable floe = ridge length L (6 m at lab scale [P Table 2])");
+    ratio("ridging", "cell_size_ratio", 1.5,
+          "mean neighbour distance of the Voronoi cells / h (1.5 at lab scale [P Table 2]; 1 at full scale [P §2.2.2])");
+    ratio("ridging", "front_amplitude_ratio", 1.0, "max deviation of the uneven front edge / cell size (0 = straight) [I]",
+          false);
+    ratio("ridging", "front_correlation_ratio", 3.0, "spacing of the front profile's random nodes / cell size [I]");
+    KeyDef lt = number("ridging", "lloyd_tol", 1e-3, "", kNone, "Lloyd stops when the RMS generator move < this × cell size");
+    k.push_back(positive(lt));
+    KeyDef li = typed(ValueType::integer, "ridging", "lloyd_max_iter", std::int64_t{200}, "cap on Lloyd iterations");
+    k.push_back(unscaled(positive(li)));
+    KeyDef lr = number("ridging", "lloyd_relaxation", 1.8, "", kNone,
+                       "over-relaxation ω of the Lloyd moves z += ω (c − z) (1 = plain Lloyd, which needs more than 200 "
+                       "iterations on lab-scale floes); a step that does not lower the CVT energy is redone plainly");
+    lr.min = 1.0;
+    lr.max = 2.0;
+    lr.max_exclusive = true;
+    k.push_back(lr);
+    KeyDef v = number("ridging", "velocity", Value{}, "m s^-1", kVelocity,
+                      "pushing speed of the deformable floe (0.05 m/s in the paper's lab-scale runs [P §2.2.1])");
+    k.push_back(positive(v));
+    ratio("ridging", "pusher_strip_ratio", 1.0,
+          "depth of the kinematic rear strip / cell size: cells with centroid x below it move with the set velocity");
+    ratio("ridging", "rigid_thickness_ratio", 4.0, "rigid floe thickness / h (4 [P §2.2.1])");
+    KeyDef tm = number("ridging", "rigid_thickness_max", std::string("none"), "m", kLength,
+                       "cap on the rigid floe thickness (\"none\" at lab scale; 2 m at full scale [P §2.2.2])");
+    tm.type = ValueType::number_or_keyword;
+    tm.allowed = {"none"};
+    k.push_back(positive(tm));
+    req_len("rigid_length", "horizontal extent of the rigid floe from its top front corner (≥ 2× the keel width) [I]");
+    KeyDef sl = number("ridging", "rigid_slope", 30.0, "deg", kNone,
+                       "slope of the rigid floe's even front edge from the horizontal, running down and away [P §2.2.1]");
+    sl.min = 0.0;
+    sl.min_exclusive = true;
+    sl.max = 90.0;
+    k.push_back(sl);
+    ratio("ridging", "initial_gap_ratio", 1.0, "gap between the floe's furthest front point and the rigid floe / cell size [I]",
+          false);
+    KeyDef lat = typed(ValueType::string, "ridging", "lateral", std::string("side_floes"),
+                       "lateral boundary: fixed side floes with a gap [P §2.2.1] (periodic boundaries are not implemented)");
+    lat.allowed = {"side_floes"};
+    k.push_back(unscaled(lat));
+    req_len("side_gap", "lateral gap between the deformable floe and each side floe (1 cm at lab scale [P §2.2.1])");
+    ratio("ridging", "side_width_ratio", 4.0, "width of each side floe / cell size [I]");
+    KeyDef pd = number("ridging", "profile_delta", Value{std::vector<double>{}}, "m", kLength,
+                       "pushed distances δ at which ridge profiles are recorded (/profiles); D and W are in /series always");
+    pd.type = ValueType::vector;
+    k.push_back(nonneg(pd));
+    ratio("ridging", "profile_bin_ratio", 0.5, "profile bin width and line half-width / cell size (model.md §7.3)");
+  }
+
+  // [ice]
+  {
+    constexpr Dim kStress{1, -1, -2};
+    constexpr Dim kFractureEnergy{1, 0, -2};
+    KeyDef rho = number("ice", "density", 930.0, "kg m^-3", kDensity, "ice density ρ_i [P Table 2]");
+    k.push_back(positive(rho));
+    KeyDef E = number("ice", "E", Value{}, "Pa", kStress, "Young's modulus [P Table 1]");
+    k.push_back(positive(E));
+    KeyDef nu = number("ice", "nu", 0.3, "", kNone, "Poisson's ratio [P Table 2]");
+    nu.min = -1.0;
+    nu.min_exclusive = true;
+    nu.max = 0.5;
+    nu.max_exclusive = true;
+    k.push_back(nu);
+    KeyDef sf = number("ice", "sigma_f", Value{}, "Pa", kStress, "tensile strength of the beams [P Table 1]");
+    k.push_back(positive(sf));
+    KeyDef tf = number("ice", "tau_f", std::string("auto"), "Pa", kStress, "shear strength; \"auto\" = sigma_f [P Table 2]");
+    tf.type = ValueType::number_or_keyword;
+    tf.allowed = {"auto"};
+    k.push_back(positive(tf));
+    KeyDef gf = number("ice", "G_f", std::string("auto"), "J m^-2", kFractureEnergy,
+                       "fracture energy (total dissipated per unit beam section area); \"auto\" = sigma_f² d̄ / E "
+                       "(model.md §3.5 option B: w_c = u_0 at the mean beam length d̄), which scales as λ²");
+    gf.type = ValueType::number_or_keyword;
+    gf.allowed = {"auto"};
+    k.push_back(positive(gf));
+    KeyDef z = number("ice", "damping_ratio", 0.75, "", kNone, "beam damping ratio ζ of the two-particle axial mode [P Table 2]");
+    k.push_back(nonneg(z));
+    k.push_back(unscaled(typed(ValueType::string, "ice", "damping", std::string("stiffness_proportional"),
+                               "beam damping model (registry key in bonds/)")));
+    k.push_back(unscaled(typed(ValueType::string, "ice", "criterion", std::string("schreyer_parabola"),
+                               "beam failure criterion (registry key in bonds/)")));
+    k.push_back(unscaled(typed(ValueType::string, "ice", "softening", std::string("linear_cohesive"),
+                               "cohesive softening law (registry key in bonds/)")));
+  }
+
+  // [contact]
+  {
+    constexpr Dim kStress{1, -1, -2};
+    constexpr Dim kVolStiffness{1, -2, -2};
+    constexpr Dim kArea{0, 2, 0};
+    KeyDef law = typed(ValueType::string, "contact", "law", std::string("volume_potential"),
+                       "elastic force law: volume_potential (energy conserving) or volume_linear (Hopkins/Yade type)");
+    law.allowed = {"volume_potential", "volume_linear"};
+    k.push_back(unscaled(law));
+    KeyDef kv = number("contact", "stiffness", std::string("auto"), "N m^-3", kVolStiffness,
+                       "volumetric stiffness k_V; \"auto\" = E / d̄ (model.md §4.3)");
+    kv.type = ValueType::number_or_keyword;
+    kv.allowed = {"auto"};
+    k.push_back(positive(kv));
+    KeyDef ar = number("contact", "a_ref", std::string("auto"), "m^2", kArea,
+                       "reference area of the volume potential; \"auto\" = the floe's mean shared-face area");
+    ar.type = ValueType::number_or_keyword;
+    ar.allowed = {"auto"};
+    k.push_back(positive(ar));
+    KeyDef z = number("contact", "damping_ratio", 0.3, "", kNone, "contact damping ratio ζ_c (not in the paper; model.md §4.3)");
+    k.push_back(nonneg(z));
+    KeyDef sp = number("contact", "plastic_limit", 40e3, "Pa", kStress, "plastic limit σ_p on the contact area [P Table 2]");
+    k.push_back(nonneg(sp));
+    KeyDef mu = number("contact", "friction", 0.6, "", kNone, "ice–ice Coulomb friction μ [P Table 2]");
+    k.push_back(nonneg(mu));
+    KeyDef at = number("contact", "tangential_ratio", 0.5, "", kNone, "tangential / normal contact stiffness (model.md §4.3)");
+    k.push_back(nonneg(at));
+    KeyDef tq = typed(ValueType::string, "contact", "torque", std::string("exact"),
+                      "elastic torque: exact derivative of the potential, or the paper's centroid lever arm");
+    tq.allowed = {"exact", "centroid"};
+    k.push_back(unscaled(tq));
+    KeyDef sk = number("contact", "skin_ratio", 0.1, "", kNone, "Verlet skin of the broad phase / cell size");
+    k.push_back(positive(sk));
   }
   return Schema(std::move(sections), std::move(k));
 }

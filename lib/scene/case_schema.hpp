@@ -81,6 +81,8 @@ struct SectionDef {
   bool array = false;  ///< [[name]] (array of tables) rather than [name]
   int min_count = 0;   ///< minimum number of tables (arrays only)
   std::string doc;
+  bool optional = false;  ///< plain section that may be absent altogether (then no defaults are filled in)
+  std::string implied_by; ///< optional section created with its defaults whenever this other section is present
 };
 
 /// One table of values: key name -> value.

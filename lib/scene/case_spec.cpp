@@ -95,6 +95,76 @@ CaseSpec case_spec_from_values(CaseValues values, std::string base_dir, std::str
     c.bodies.push_back(std::move(b));
   }
 
+  if (v.count("ridging")) {
+    if (!v.count("ice")) throw InputError("ice", "(missing)", "a [ridging] case needs an [ice] section");
+    RidgingCase rc;
+    RidgingParams& p = rc.params;
+    p.h = v.number("ridging", "h");
+    p.floe_length = v.number("ridging", "floe_length");
+    p.floe_width = v.number("ridging", "floe_width");
+    p.cell_size = v.number("ridging", "cell_size_ratio") * p.h;
+    p.seed = c.run.seed;
+    p.front_amplitude = v.number("ridging", "front_amplitude_ratio") * p.cell_size;
+    p.front_correlation = v.number("ridging", "front_correlation_ratio") * p.cell_size;
+    p.lloyd_tol = v.number("ridging", "lloyd_tol");
+    p.lloyd_max_iter = static_cast<int>(v.integer("ridging", "lloyd_max_iter"));
+    p.lloyd_relaxation = v.number("ridging", "lloyd_relaxation");
+    p.velocity = v.number("ridging", "velocity");
+    p.pusher_strip = v.number("ridging", "pusher_strip_ratio") * p.cell_size;
+    p.rigid_thickness = v.number("ridging", "rigid_thickness_ratio") * p.h;
+    if (const Value& tm = v.at("ridging", "rigid_thickness_max"); std::holds_alternative<double>(tm))
+      p.rigid_thickness = std::min(p.rigid_thickness, std::get<double>(tm));
+    p.rigid_length = v.number("ridging", "rigid_length");
+    p.rigid_slope_deg = v.number("ridging", "rigid_slope");
+    p.initial_gap = v.number("ridging", "initial_gap_ratio") * p.cell_size;
+    p.side_floes = v.string("ridging", "lateral") == "side_floes";
+    p.side_gap = v.number("ridging", "side_gap");
+    p.side_width = v.number("ridging", "side_width_ratio") * p.cell_size;
+    p.water_density = c.water.density;
+    p.water_level = c.water.level;
+    if (!c.water.enabled) throw InputError("water.enabled", "false", "a [ridging] case needs water");
+    rc.profile_delta = v.vector("ridging", "profile_delta");
+    rc.profile_bin = v.number("ridging", "profile_bin_ratio") * p.cell_size;
+
+    p.ice_density = v.number("ice", "density");
+    p.material.E = v.number("ice", "E");
+    p.material.nu = v.number("ice", "nu");
+    p.material.sigma_f = v.number("ice", "sigma_f");
+    const Value& tf = v.at("ice", "tau_f");
+    p.material.tau_f = std::holds_alternative<double>(tf) ? std::get<double>(tf) : p.material.sigma_f;
+    const Value& gf = v.at("ice", "G_f");
+    // "auto": model.md §3.5 option B (w_c = u_0 at the mean beam length d̄); bonds/ takes G_f as the total
+    // dissipated energy per unit area, sigma_f^2 d̄/(2E) + sigma_f u_0/2 = sigma_f^2 d̄ / E.
+    p.material.G_f = std::holds_alternative<double>(gf)
+                         ? std::get<double>(gf)
+                         : p.material.sigma_f * p.material.sigma_f * p.cell_size / p.material.E;
+    p.beam_options.damping = v.string("ice", "damping");
+    p.beam_options.damping_params = {{"zeta", v.number("ice", "damping_ratio")}};
+    p.beam_options.criterion = v.string("ice", "criterion");
+    p.beam_options.softening = v.string("ice", "softening");
+
+    auto num_or_auto = [&](const char* key) {  // 0 = "auto": derived in build_ridging
+      const Value& x = v.at("contact", key);
+      return std::holds_alternative<double>(x) ? std::get<double>(x) : 0.0;
+    };
+    p.contact.law = v.string("contact", "law");
+    p.contact.k_v = num_or_auto("stiffness");
+    p.contact.a_ref = num_or_auto("a_ref");
+    p.contact.damping_ratio = v.number("contact", "damping_ratio");
+    p.contact.plastic_limit = v.number("contact", "plastic_limit");
+    p.contact.friction = v.number("contact", "friction");
+    p.contact.tangential_ratio = v.number("contact", "tangential_ratio");
+    p.contact.torque = v.string("contact", "torque");
+    p.contact.skin = v.number("contact", "skin_ratio") * p.cell_size;
+    c.ridging = std::move(rc);
+    if (v.count("body"))
+      throw InputError("body", "[[body]]", "a [ridging] case builds its own bodies; remove the [[body]] tables");
+  } else {
+    if (v.count("ice")) throw InputError("ice", "[ice]", "only used with [ridging]");
+    if (v.count("contact")) throw InputError("contact", "[contact]", "only used with [ridging]");
+    if (!v.count("body")) throw InputError("body", "(none)", "a case needs at least one [[body]] table or a [ridging] section");
+  }
+
   c.output.series_interval = v.number("output", "series_interval");
   c.output.snapshot_interval = v.number("output", "snapshot_interval");
   c.output.checkpoint_every = v.integer("output", "checkpoint_every");

@@ -10,6 +10,7 @@
 #include "core/particle_state.hpp"
 #include "core/types.hpp"
 #include "scene/case_schema.hpp"
+#include "scene/ridging_setup.hpp"
 
 namespace ridgedem::scene {
 
@@ -69,12 +70,20 @@ struct OutputSpec {
   bool vertices = true;
 };
 
+/// The [ridging] + [ice] + [contact] sections, resolved ("auto" values computed).
+struct RidgingCase {
+  RidgingParams params;              ///< seed = run.seed; water from [water]
+  std::vector<double> profile_delta; ///< [m]
+  double profile_bin = 0.0;          ///< [m]
+};
+
 struct CaseSpec {
   CaseInfo info;
   RunSpec run;
   WaterSpec water;
   GravitySpec gravity;
   std::vector<BodySpec> bodies;
+  std::optional<RidgingCase> ridging;
   OutputSpec output;
 
   CaseValues values;       ///< every resolved value (defaults included)

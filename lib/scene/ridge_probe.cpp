@@ -48,16 +48,13 @@ RidgeProfile RidgeProbe::profile(const ParticleState& s, const geometry::PosedSh
       }
     }
   }
-  // Remove the rigid floe's thickness where it lies above the bin (its bottom front corner onward; the ramp is
-  // interpolated linearly between the top and bottom front corners).
+  // Remove the rigid floe's thickness from the entire profile, as the paper does (§3.1: "the thickness of the
+  // rigid floe is subtracted from the entire profile"; D is the deepest keel point with it subtracted).
   double first = std::numeric_limits<double>::infinity(), last = -first;
   const double tr = p.rigid_thickness;
   for (int b = 0; b < nbins_; ++b) {
     const double xc = r.x[b];
-    double cover = 0.0;  // thickness of rigid floe above this x
-    if (xc >= scene_.rigid_bottom_front_x) cover = tr;
-    else if (xc > scene_.rigid_front_x)
-      cover = tr * (xc - scene_.rigid_front_x) / (scene_.rigid_bottom_front_x - scene_.rigid_front_x);
+    const double cover = tr;
     for (int l = 0; l < 3; ++l) {
       double& u = r.bottom[l][b];
       if (std::isnan(u)) continue;

@@ -7,8 +7,8 @@
 //     experiments), each line a band of half-width `band` (default d̄/2), binned in x with width `bin` (default
 //     d̄/2): per bin the lowest bottom and highest top of any deformable-ice particle whose posed AABB meets the
 //     band and the bin (AABB-based: exact for upright prisms, an envelope for tilted rubble);
-//   * the rigid floe's thickness is removed from the profile as in the paper: where the rigid floe lies above a
-//     bin, the bottom depth is reduced by t_r; keel depth d(x) = z_w − bottom(x) (− t_r under the rigid floe);
+//   * the rigid floe's thickness is removed from the entire profile as in the paper (§3.1): keel depth
+//     d(x) = z_w − bottom(x) − t_r (so level ice in front of the ridge has a negative d);
 //   * D = max over bins and lines of d(x); W = extent in x of the bins with d(x) > 2 h (rubble deeper than 2h),
 //     from the first to the last such bin of any line. [I: the paper defines D and W in words only.]
 #pragma once
@@ -26,7 +26,7 @@ struct RidgeProfile {
   std::vector<double> x;                      ///< bin centres [m]
   std::array<double, 3> line_y{};             ///< [m]
   std::array<std::vector<double>, 3> top;     ///< highest ice top per bin [m] (NaN = no ice)
-  std::array<std::vector<double>, 3> bottom;  ///< lowest ice bottom per bin, rigid thickness removed [m] (NaN = none)
+  std::array<std::vector<double>, 3> bottom;  ///< lowest ice bottom per bin + t_r (rigid thickness removed) [m] (NaN = none)
   double D = 0.0;                             ///< keel depth [m]
   double W = 0.0;                             ///< keel width (depth > 2 h) [m]
 };

@@ -66,6 +66,7 @@ RidgingScene build_ridging(const RidgingParams& p, integrate::System& sys) {
   tp.seed = p.seed;
   tp.lloyd_tol = p.lloyd_tol;
   tp.lloyd_max_iter = p.lloyd_max_iter;
+  tp.lloyd_relaxation = p.lloyd_relaxation;
   if (p.front_amplitude > 0.0) {
     tp.uneven_front = true;
     tp.front_amplitude = p.front_amplitude;

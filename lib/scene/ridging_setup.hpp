@@ -41,6 +41,7 @@ struct RidgingParams {
   double front_correlation = 0.0; ///< spacing of the front profile's random nodes [m]
   double lloyd_tol = 1e-3;        ///< [-], × d̄
   int lloyd_max_iter = 200;
+  double lloyd_relaxation = 1.8;  ///< over-relaxation ω of the Lloyd moves (1 = plain Lloyd) [-]
   double ice_density = 0.0;       ///< rho_i [kg m^-3]
   bonds::BeamMaterial material;   ///< E, nu, sigma_f, tau_f, G_f
   bonds::BeamSetOptions beam_options;

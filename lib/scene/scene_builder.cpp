@@ -84,6 +84,24 @@ BuiltScene build_scene(const CaseSpec& spec) {
     info.draft_estimate = spec.water.enabled ? b.density / spec.water.density * info.height : 0.0;
     out.bodies.push_back(info);
   }
+  if (spec.ridging) {
+    out.ridging = build_ridging(spec.ridging->params, sys);
+    const RidgingScene& rs = *out.ridging;
+    for (std::size_t i = 0; i < sys.state.size(); ++i) {
+      BodyInfo info;
+      info.name = i == static_cast<std::size_t>(rs.rigid) ? "rigid_floe"
+                  : rs.is_ice[i]                          ? "ice[" + std::to_string(i) + "]"
+                                                          : "side_floe";
+      info.mass = sys.state.mass[i];
+      info.volume = info.mass / (rs.is_ice[i] ? rs.params.ice_density : rs.params.ice_density);
+      const geometry::Aabb box = sys.shapes->body[sys.state.shape[i]].transformed(sys.state.pose(i)).aabb();
+      info.bottom = box.lo.z();
+      info.top = box.hi.z();
+      info.height = box.hi.z() - box.lo.z();
+      info.draft_estimate = spec.water.density > 0 ? rs.params.ice_density / spec.water.density * info.height : 0.0;
+      out.bodies.push_back(info);
+    }
+  }
   return out;
 }
 

@@ -15,6 +15,7 @@
 #include "integrate/simulation.hpp"
 #include "integrate/system.hpp"
 #include "scene/case_spec.hpp"
+#include "scene/ridging_setup.hpp"
 
 namespace ridgedem::scene {
 
@@ -31,6 +32,9 @@ struct BodyInfo {
 struct BuiltScene {
   integrate::System system;
   std::vector<BodyInfo> bodies;
+  /// Set for a [ridging] case: handles into `system` (its force terms stay where they are when the System is
+  /// moved into a Simulation; call ridging->coupling->set_exposed_faces(&sim.system().exposed_faces) then).
+  std::optional<RidgingScene> ridging;
 };
 
 /// Builds the system. Throws InputError (naming the body key) or GeometryError for bad shapes.

@@ -13,3 +13,8 @@ foreach(t ${_tests})
     ridgedem_rung(NAME test_analysis_${stem} LABEL analysis SOURCES ${t} DEPS analysis)
   endif()
 endforeach()
+# `ridgedem analyze` end to end (runs the real executable).
+if(TARGET ridgedem)
+  add_test(NAME analyze_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/analyze_cli.sh $<TARGET_FILE:ridgedem>)
+  set_tests_properties(analyze_cli PROPERTIES LABELS "analysis;verification" TIMEOUT 60)
+endif()

@@ -4,7 +4,8 @@
 // /meta attributes, /series/delta and /series/F with units, /profiles/0, /failures) is read back bit-for-bit
 // (values are stored as float64, so no tolerance); a file of another layout version, a file without the F series,
 // a non-result file and a CSV record without a delta column are refused with a message naming the file and
-// the reason. The CSV force record (header "# ridgedem force record csv 1") is read with its meta.
+// the reason. The CSV force record (header "# ridgedem force record csv 1") is read with its meta. A file written by
+// io::ResultWriter itself (fixed-length UTF-8 string attributes, int64 version) is read back too.
 #include <hdf5.h>
 
 #include <catch2/catch.hpp>
@@ -13,6 +14,7 @@
 
 #include "io/result_layout.hpp"
 #include "io/result_reader.hpp"
+#include "io/result_writer.hpp"
 
 using namespace ridgedem::io;
 
@@ -148,4 +150,40 @@ TEST_CASE("CSV force records", "[analysis][reader]") {
   }
   CHECK_THROWS_WITH(read_result("reader_bad.csv"), Catch::Contains("line 4") && Catch::Contains("abc"));
   for (const char* p : {"reader_ok.csv", "reader_nodelta.csv", "reader_v2.csv", "reader_bad.csv"}) std::remove(p);
+}
+
+TEST_CASE("a file written by io::ResultWriter is read back", "[analysis][reader]") {
+  using namespace ridgedem;
+  const std::string path = "reader_writer.h5";
+  std::vector<geometry::ConvexPolyhedron> shapes{geometry::ConvexPolyhedron::box(Vec3(0.5, 0.5, 0.1))};
+  std::vector<io::SeriesColumn> cols{{"time", "s", {}}, {"delta", "m", {}}, {"F", "N", {}}};
+  {
+    io::ResultWriter w(path, shapes, {0}, cols, false, false, 7);
+    for (int i = 0; i < 5; ++i) w.append_series({0.1 * i, 0.005 * i, 10.0 * i + 0.25});
+    io::GroupData g;
+    g.path = "/profiles/0";
+    g.attrs = {{"delta", 0.02}};
+    g.datasets = {{"x", {0, 1, 2}, {}, "m"}, {"top", {1, 2, 3, 4, 5, 6}, {2, 3}, "m"},
+                  {"bottom", {-1, -2, -3, -4, -5, -6}, {2, 3}, "m"}};
+    w.write_group(g);
+    io::RunMeta m;
+    m.set = "S1";
+    m.seed = 99;
+    m.lambda = 1;
+    m.case_name = "reader_test";
+    w.finish(m, 1.0, 5, 2e-5);
+  }
+  const auto r = read_result(path);
+  CHECK(r.meta.layout_version == ridgedem::io::layout::kLayoutVersion);
+  CHECK(r.meta.set == "S1");
+  CHECK(r.meta.seed == 99);
+  CHECK(r.meta.case_name == "reader_test");
+  CHECK_FALSE(r.meta.commit.empty());
+  CHECK(r.series.at("F").values[4] == 40.25);
+  CHECK(r.series.at("delta").unit == "m");
+  REQUIRE(r.profiles.size() == 1);
+  CHECK(r.profiles[0].delta == 0.02);
+  CHECK(r.profiles[0].bottom[1][2] == -6);
+  std::remove(path.c_str());
+  std::remove((path + ".xdmf").c_str());
 }

@@ -15,8 +15,9 @@
 //    geometrically exact (extensible, shearable) elastica integrated by RK4 with shooting (Reissner 1972; the
 //    continuum limit of co-rotational Timoshenko elements). Observed order 2 (band +-0.2) and a ceiling.
 // Tolerances: small-load cases (delta/L ~ 1e-4) are linear to (delta/L)^2 ~ 1e-8, and dynamic relaxation stops
-// at a relative residual 1e-10 (the round-off floor of the beam forces is ~ ulp(x) k_ax / P ~ 1e-11 at this
-// load), which moves the tip by <~ 1e-10 * cond: rel 1e-7 on results that are exact in theory.
+// at a relative residual 1e-10 or at the round-off floor of the beam forces (~ ulp(x) k_ax per particle, since
+// positions are absolute). That floor (~1e-7 N here) times the tip compliance L^3/(3EI) leaves ~1e-6 of the
+// deflection: kExactTol = 2e-6 on results that are exact in theory (the Euler-Bernoulli value is 16 % off).
 // Gnuplot: plot 'elastica.dat' u (log($1)):(log($2)) — not needed for pass/fail.
 #include <catch2/catch.hpp>
 
@@ -32,7 +33,7 @@ using namespace ridgedem::verify;
 
 namespace {
 
-constexpr double kExactTol = 1e-7;
+constexpr double kExactTol = 2e-6;
 
 struct TipResult {
   Vec3 disp;
@@ -158,16 +159,17 @@ TEST_CASE("uniform load lumped at the particles: second-order convergence", "[be
     std::vector<double> f(n + 1, q * L / n);
     f[0] = 0.0;
     f[n] = 0.5 * q * L / n;
-    const TipResult r = solve_cantilever(n, L, b, h, f);
+    const TipResult r = solve_cantilever(n, L, b, h, f, 1e-13);
     REQUIRE(r.dr.converged);
+    INFO("N = " << n << " at round-off " << r.dr.at_roundoff << " residual " << r.dr.residual << " iterations " << r.dr.iterations);
     const double err = std::abs(r.disp.z() - ref) / ref;
     // The lumping error is known in closed form: q L^4 / (24 E I N^2).
-    CHECK(std::abs(r.disp.z() - ref) == Approx(q * L * L * L * L / (24 * EI * n * n)).epsilon(1e-5));
+    CHECK(r.disp.z() == Approx(ref + q * L * L * L * L / (24 * EI * n * n)).epsilon(kExactTol));
     hs.push_back(1.0 / n);
     errs.push_back(err);
   }
   for (std::size_t k = 1; k < hs.size(); ++k) CHECK(observed_order(errs[k - 1], errs[k]) == Approx(2.0).margin(0.1));
-  CHECK(errs.back() < 1e-3);
+  CHECK(errs.back() < 1.5e-3);  // closed form: 1/(3 N^2) of the bending part = 1.3e-3 at N = 16
 }
 
 TEST_CASE("large-deflection cantilever against Reissner's elastica", "[beam][cantilever]") {

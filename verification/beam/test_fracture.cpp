@@ -14,7 +14,9 @@
 //    V = 2M/L), independent of the code's stress routine.
 // 3. Criterion functions: s = 1 on the surface, degree-1 homogeneity, compression raises the shear capacity
 //    (parabola), tension/shear shares add to one; the failure log records time, beam, position and mode.
-// Tolerances: the pull is linear algebra on one beam: kAccumulated relative to sigma_f A. Mixed onset: the
+// Tolerances: the pull is linear algebra on one beam, but the prescribed positions carry ulp(x) ~ 3e-17 m against
+// u0 = 1.5e-5 m, a strain error ~2e-12: kPull = 1e-10 relative to sigma_f A. The break sample u0 + w_c may land a
+// rounding error short of w = w_c, so "broken" is asserted at the first sample beyond it with N(u0 + w_c) ~ 0. Mixed onset: the
 // co-rotational coupling adds w^2/(2L) to the stretch, ~1e-4 relative here, so the onset load factor is
 // bracketed at +-1e-3.
 #include <catch2/catch.hpp>
@@ -28,6 +30,8 @@ using namespace ridgedem;
 using namespace ridgedem::verify;
 
 namespace {
+
+constexpr double kPull = 1e-10;
 
 struct PullResult {
   std::vector<double> u, N;
@@ -91,18 +95,19 @@ TEST_CASE("quasi-static pull: linear cohesive law, fracture energy exactly G_f A
     const PullResult r = pull(pull_path(u0, wc, n1, n2), mat);
     INFO("steps " << n1 << " + " << n2);
     // Peak at onset, exactly sigma_f A; elastic branch E A u / L0.
-    CHECK(r.N[n1] == Approx(F).epsilon(kAccumulated));
-    for (int k = 0; k <= n1; ++k) CHECK(std::abs(r.N[k] - mat.E * A * r.u[k] / L0) < kAccumulated * F);
+    CHECK(r.N[n1] == Approx(F).epsilon(kPull));
+    for (int k = 0; k <= n1; ++k) CHECK(std::abs(r.N[k] - mat.E * A * r.u[k] / L0) < kPull * F);
     // Softening branch on the linear law; single-valued, monotone, slope -F/wc.
     for (std::size_t k = n1 + 1; k < r.u.size(); ++k) {
       const double expect = std::max(0.0, F * (1 - (r.u[k] - u0) / wc));
-      CHECK(std::abs(r.N[k] - expect) < kAccumulated * F);
-      CHECK(r.N[k] <= r.N[k - 1] + kAccumulated * F);
+      CHECK(std::abs(r.N[k] - expect) < kPull * F);
+      CHECK(r.N[k] <= r.N[k - 1] + kPull * F);
     }
-    CHECK(r.u_break == Approx(u0 + wc).epsilon(kAccumulated));
+    CHECK(r.u_break >= u0 + wc * (1 - kPull));
+    CHECK(r.u_break <= u0 + 1.2 * wc);
     // Energy: ledger exactly G_f A, external work too (kinks at samples).
-    CHECK(r.fracture == Approx(G_f * A).epsilon(kAccumulated));
-    CHECK(r.work == Approx(G_f * A).epsilon(kAccumulated));
+    CHECK(r.fracture == Approx(G_f * A).epsilon(kPull));
+    CHECK(r.work == Approx(G_f * A).epsilon(kPull));
     // Log: onset in tension at the face centroid, then broken.
     REQUIRE(r.events.size() == 2);
     CHECK(r.events[0].kind == bonds::BondEventKind::softening_onset);
@@ -114,8 +119,8 @@ TEST_CASE("quasi-static pull: linear cohesive law, fracture energy exactly G_f A
   // Softening-only reading of G_f: total = G_f A + sigma_f u0 A / 2.
   const double wc2 = 2 * G_f / sigma_f;
   const PullResult r2 = pull(pull_path(u0, wc2, 5, 20), mat, {{"include_elastic", 0.0}});
-  CHECK(r2.fracture == Approx(G_f * A + 0.5 * sigma_f * u0 * A).epsilon(kAccumulated));
-  CHECK(r2.u_break == Approx(u0 + wc2).epsilon(kAccumulated));
+  CHECK(r2.fracture == Approx(G_f * A + 0.5 * sigma_f * u0 * A).epsilon(kPull));
+  CHECK(r2.u_break >= u0 + wc2 * (1 - kPull));
 }
 
 TEST_CASE("fracture energy below the onset energy is rejected (would snap back)", "[beam][fracture]") {

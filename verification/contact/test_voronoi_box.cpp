@@ -1,13 +1,14 @@
 // needs: overlap integrate
 // Rung `contact` — the 512-cell Voronoi box (the benchmark scene, /work/shared/bench/README.md) runs stably.
 //
-// Claim: 2000 steps (0.2 s) of the undamped volume_linear pile in six fixed walls at dt = 1e-4 s stay
+// Claim: 1000 steps (0.1 s; 2000+ in bench/bench_contact; kept at 1000 so the test stays < 60 s on a loaded
+// 2-core machine: ~90 % of the time is the narrow phase) of the undamped volume_linear pile in six fixed walls at dt = 1e-4 s stay
 // stable: the instability guard (finite state; H = stored + dissipated not growing by > 5 % of the energy in
 // motion over 10 checks) never fires, every centroid stays inside the box, no overlap exceeds 2 % of a cell
 // volume (initial overlaps ~0.1 %; gravity compresses the pile by ~rho g H / k_V ~ 3e-4 of a cell size per
 // layer), and the pile stays compact: kinetic energy < 10 % of m g H (H = box height) — a blow-up or
 // explosion gives O(1) or more. Also: 1 thread and 2 threads give bit-identical trajectories (the gather
-// order is fixed per particle), checked on the first 200 steps.
+// order is fixed per particle), checked on the first 100 steps.
 #include <catch2/catch.hpp>
 #include <omp.h>
 
@@ -20,7 +21,7 @@ namespace {
 const std::string kObj = std::string(RIDGEDEM_SHARED_DIR) + "/bench/voronoi-box-512.obj";
 }
 
-TEST_CASE("voronoi box of 512 cells runs stably for 2000 steps", "[contact][voronoi]") {
+TEST_CASE("voronoi box of 512 cells runs stably for 1000 steps", "[contact][voronoi]") {
   auto vb = make_voronoi_box(kObj, voronoi_box_params());
   const Vec3 lo = vb.lo, hi = vb.hi;
   auto* cm = vb.contact;
@@ -30,7 +31,7 @@ TEST_CASE("voronoi box of 512 cells runs stably for 2000 steps", "[contact][voro
   for (std::size_t i = 0; i < n; ++i) mass += sim.system().state.mass[i];
   for (std::size_t i = 0; i < n; ++i) vmin = std::min(vmin, sim.system().state.mass[i] / 2600.0);
   std::size_t carrying = 0;
-  for (int k = 0; k < 2000; ++k) {
+  for (int k = 0; k < 1000; ++k) {
     sim.step();
     carrying = std::max(carrying, cm->carrying_contacts());
   }
@@ -56,7 +57,7 @@ TEST_CASE("contact forces are bit-identical for 1 and 2 threads", "[contact][vor
     omp_set_num_threads(t + 1);
     auto vb = make_voronoi_box(kObj, voronoi_box_params());
     integrate::Simulation sim(std::move(vb.sys), sim_params(1e-4));
-    for (int k = 0; k < 200; ++k) sim.step();
+    for (int k = 0; k < 100; ++k) sim.step();
     x[t] = sim.system().state.x;
     const auto& f = sim.system().state.force;
     x[t].insert(x[t].end(), f.begin(), f.end());

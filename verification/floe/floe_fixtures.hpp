@@ -116,6 +116,7 @@ inline TensionResult measure_tension(Patch& p, double sigma, double rel_tol = 1e
   pb.fixed[p.centre] = 0x3F;
   bonds::RelaxationOptions opt;
   opt.tolerance = rel_tol;
+  opt.max_iterations = 200000;
   TensionResult r;
   r.dr = bonds::relax(s, set, pb, opt);
   std::vector<Vec2> pts;
@@ -159,6 +160,7 @@ inline BendingResult measure_bending(Patch& p, double M, double rel_tol = 1e-9, 
   pb.fixed[p.centre] = 0x3F;
   bonds::RelaxationOptions opt;
   opt.tolerance = rel_tol;
+  opt.max_iterations = 200000;
   BendingResult r;
   r.dr = bonds::relax(s, set, pb, opt);
   std::vector<Vec2> pts;

@@ -25,9 +25,9 @@
 //    depth, the relative truncation error is ~1e-8, and round-off (ε·L·|S| in V, over h) is ~1e4 ε L/δ ≤ 1e-7
 //    for depths δ ≥ 1e-4 L (the cap at 0.01 L serves deep, nearly contained pairs, where |S| ≪ V/L);
 //    tolerance 1e-6 relative to |S|.
-//  - rotations (3): step = (translation step)/L rad, so the surface moves by ≤ 1e-4 δ; truncation ~1e-8, round-off as
-//    above; compared relative to |S|·L (the natural torque scale; the torque itself may vanish by symmetry),
-//    tolerance 1e-6.
+//  - rotations (3): step = (translation step)/L rad, so the surface moves by ≤ 1e-4 δ; truncation ~1e-8,
+//    round-off as above; compared relative to |S|·L (the natural torque scale; the torque itself may vanish by
+//    symmetry), tolerance 1e-6.
 //  - coplanar faces (4): V has a kink; the one-sided pieces are quadratic for frusta, so the central difference
 //    errs by O(h/L); h = 1e-8 L gives ~1e-8 relative (round-off ε/1e-8 ~ 1e-8 too); tolerance 1e-6 relative to
 //    |S|, while a wrong split of the coplanar areas errs by A_top/2 or A_bot/2 ≳ 0.1 |S|.
@@ -159,7 +159,8 @@ enum class Contact { kFaceFace, kEdgeFace, kVertexFace, kEdgeEdge, kDeep };
 
 ConvexPolyhedron random_shape(Rng& rng, int kind) {
   if (kind == 0) return testing::random_rubble(rng, 12, Vec3(0.5, 0.35, 0.25));
-  if (kind == 1) return ConvexPolyhedron::box(Vec3(rng.uniform(0.2, 0.5), rng.uniform(0.2, 0.5), rng.uniform(0.1, 0.3)));
+  if (kind == 1)
+    return ConvexPolyhedron::box(Vec3(rng.uniform(0.2, 0.5), rng.uniform(0.2, 0.5), rng.uniform(0.1, 0.3)));
   return ConvexPolyhedron::prism(testing::floe_polygon(rng, 0.5, 0.1), -0.2, 0.2);
 }
 
@@ -480,7 +481,8 @@ TEST_CASE("touching, identical, contained, tiny overlaps and the hint", "[geomet
     OverlapHint hint;
     for (int k = 0; k < 100 && hint.separating_face < 0; ++k) {  // a separated pair whose AABBs overlap
       b = testing::random_rubble(rng, 12, Vec3(0.5, 0.35, 0.25))
-              .transformed(Pose{Vec3(rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2), 0.6), testing::random_rotation(rng)});
+              .transformed(Pose{Vec3(rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2), 0.6),
+                                testing::random_rotation(rng)});
       hint = OverlapHint{};
       if (overlap(a, b, o, &hint)) hint.separating_face = -1;
     }

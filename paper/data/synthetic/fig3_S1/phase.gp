@@ -1,4 +1,4 @@
-# ridgedem analyze (ridgedem 0.1.0, commit f5c34ce1e1e3): ridgedem analyze --synthetic paper (in-memory runs incl. profiles); equivalent to ridgedem analyze records/ls_S1_r*.csv
+# ridgedem analyze (ridgedem 0.1.0, commit 53f48ff570b6): ridgedem analyze --synthetic paper (in-memory runs incl. profiles); equivalent to ridgedem analyze records/ls_S1_r*.csv
 # SYNTHETIC placeholder data (generated, not simulated)
 delta_II = 4  # [m]
 F_II = 160.3688009  # [N]

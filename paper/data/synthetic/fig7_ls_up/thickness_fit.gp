@@ -1,4 +1,4 @@
-# ridgedem analyze (ridgedem 0.1.0, commit f5c34ce1e1e3): ridgedem analyze records/ls_*.csv --thickness-ensemble --upscale --phase-start 40
+# ridgedem analyze (ridgedem 0.1.0, commit 53f48ff570b6): ridgedem analyze records/ls_*.csv --thickness-ensemble --upscale --phase-start 40
 # SYNTHETIC placeholder data (generated, not simulated)
 a_origin = 2794.162994  # [N/m^2]
 a_linear = 2880.553918  # [N/m^2]
