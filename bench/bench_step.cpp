@@ -10,23 +10,33 @@
 // BM_Split times the same pieces one at a time on the current state, by calling each ForceTerm::accumulate
 // directly (buoyancy and drag through separate hydro term instances on the same shapes and state, so the
 // Simulation's drag history is untouched); afterwards sim.evaluate_forces() restores a consistent F^n.
-// Counters: particles, beams, contacts (force-carrying), us_per_pstep = wall µs per step per particle
-// (BM_Step) and, for BM_Split, us_per_pstep_<piece> for pose (re-posing the shapes), buoyancy, drag and each
-// System term; `other` in BM_Step = whole step minus the split sum is the integrator's own work.
+// Counters: particles, beams, contacts (force-carrying), us_per_pstep = wall µs per step per particle and
+// cpu_us_per_pstep = process CPU µs (all threads) per step per particle (BM_Step); for BM_Split, CPU µs per
+// step per particle us_per_pstep_<piece> for pose (re-posing the shapes), buoyancy, drag and each
+// System term, plus buoyancy_clip_by_plane: the serial cost of the former buoyancy clip (geometry::clip_by_plane
+// of every free particle crossing the water plane), for comparison; `other` in BM_Step = whole step minus the split sum is the integrator's own work.
 // Run: build/<dir>/bench/bench_step [--benchmark_filter=...]   (threads = 2nd argument)
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
-#include <chrono>
+#include <ctime>
 #include <cstdlib>
 #include <map>
 #include <memory>
 
 #include "../verification/ridging/ridging_fixture.hpp"
+#include "geometry/plane_clip.hpp"
 
 using namespace ridgedem;
 
 namespace {
+
+/// CPU time of the whole process (all threads) [s]: robust against the preemption of a loaded machine.
+double cpu_seconds() {
+  timespec ts;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 struct Bench {
   std::unique_ptr<integrate::Simulation> sim;
@@ -79,18 +89,20 @@ void BM_Step(benchmark::State& st) {
   Bench& b = get(static_cast<int>(st.range(0)), threads);
   const double n = static_cast<double>(b.sim->system().state.size());
   double steps = 0;
+  const double c0 = cpu_seconds();
   for (auto _ : st) {
     b.sim->step();
     steps += 1;
   }
+  const double cpu = cpu_seconds() - c0;
   common_counters(st, b);
+  st.counters["cpu_us_per_pstep"] = 1e6 * cpu / (steps * n);
   st.counters["us_per_pstep"] =
       benchmark::Counter(steps * n * 1e-6, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   omp_set_num_threads(omp_get_num_procs());
 }
 
 void BM_Split(benchmark::State& st) {
-  using clk = std::chrono::steady_clock;
   const int threads = static_cast<int>(st.range(1));
   omp_set_num_threads(threads);
   Bench& b = get(static_cast<int>(st.range(0)), threads);
@@ -99,24 +111,40 @@ void BM_Split(benchmark::State& st) {
   const double n = static_cast<double>(s.size());
   std::vector<std::pair<std::string, ForceTerm*>> pieces = {{"buoyancy", b.buoyancy.get()}, {"drag", b.drag.get()}};
   for (auto& t : sys.terms) pieces.emplace_back(t->name(), t.get());
-  std::vector<double> secs(pieces.size() + 1, 0.0);
+  std::vector<double> secs(pieces.size() + 2, 0.0);
   const ForceContext ctx{b.sim->time(), b.sim->dt(), b.sim->step_index()};
   double reps = 0;
   for (auto _ : st) {
-    auto t0 = clk::now();
+    double t0 = cpu_seconds();
     sys.shapes->update(s);
-    auto t1 = clk::now();
-    secs[0] += std::chrono::duration<double>(t1 - t0).count();
+    double t1 = cpu_seconds();
+    secs[0] += (t1 - t0);
     for (std::size_t i = 0; i < s.size(); ++i) {
       s.force[i].setZero();
       s.torque[i].setZero();
     }
     for (std::size_t k = 0; k < pieces.size(); ++k) {
-      t0 = clk::now();
+      t0 = cpu_seconds();
       pieces[k].second->accumulate(ctx, s);
-      t1 = clk::now();
-      secs[k + 1] += std::chrono::duration<double>(t1 - t0).count();
+      t1 = cpu_seconds();
+      secs[k + 1] += (t1 - t0);
     }
+    // The pre-optimisation buoyancy (geometry::clip_by_plane of every particle crossing the water plane, in
+    // world coordinates) for comparison; adds nothing to the state.
+    t0 = cpu_seconds();
+    const double zw = sys.environment.water.level;
+    double vsum = 0.0;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      if (!s.is_free(i)) continue;
+      const auto& box = sys.shapes->aabb[i];
+      if (box.lo.z() >= zw || box.hi.z() <= zw) continue;
+      geometry::PlaneClip clip;
+      geometry::clip_by_plane(sys.shapes->world[i], Vec3::UnitZ(), zw, clip);
+      vsum += clip.volume_below;
+    }
+    benchmark::DoNotOptimize(vsum);
+    t1 = cpu_seconds();
+    secs.back() += (t1 - t0);
     reps += 1;
   }
   b.sim->evaluate_forces();  // F^n consistent again for later steps
@@ -124,6 +152,7 @@ void BM_Split(benchmark::State& st) {
   st.counters["us_per_pstep_pose"] = 1e6 * secs[0] / (reps * n);
   for (std::size_t k = 0; k < pieces.size(); ++k)
     st.counters["us_per_pstep_" + pieces[k].first] = 1e6 * secs[k + 1] / (reps * n);
+  st.counters["us_per_pstep_buoyancy_clip_by_plane"] = 1e6 * secs.back() / (reps * n);
   omp_set_num_threads(omp_get_num_procs());
 }
 

@@ -1,6 +1,8 @@
 // ridgedem/bonds/beam_set.cpp — the beam ForceTerm (see beam_set.hpp).
 #include "bonds/beam_set.hpp"
 
+#include <cstring>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -229,6 +231,83 @@ bool BeamSet::excludes_contact(std::int32_t i, std::int32_t j) const {
     if (other == j && bm.state == BondState::intact) return true;
   }
   return false;
+}
+
+}  // namespace ridgedem::bonds
+
+// ---------------------------------------------------------------------------------------------------------
+// Checkpoint history: a flat little-endian-host byte image (same build and machine kind restart).
+namespace ridgedem::bonds {
+namespace {
+template <class T>
+void put(std::vector<std::uint8_t>& b, const T& v) {
+  const auto* p = reinterpret_cast<const std::uint8_t*>(&v);
+  b.insert(b.end(), p, p + sizeof(T));
+}
+template <class T>
+void put_vec(std::vector<std::uint8_t>& b, const std::vector<T>& v) {
+  put(b, static_cast<std::uint64_t>(v.size()));
+  const auto* p = reinterpret_cast<const std::uint8_t*>(v.data());
+  b.insert(b.end(), p, p + sizeof(T) * v.size());
+}
+struct Reader {
+  const std::vector<std::uint8_t>& b;
+  std::size_t pos = 0;
+  template <class T>
+  T get() {
+    if (pos + sizeof(T) > b.size()) throw Error("beams: checkpoint history is truncated");
+    T v;
+    std::memcpy(&v, b.data() + pos, sizeof(T));
+    pos += sizeof(T);
+    return v;
+  }
+  template <class T>
+  void get_vec(std::vector<T>& v) {
+    const auto n = get<std::uint64_t>();
+    if (pos + sizeof(T) * n > b.size()) throw Error("beams: checkpoint history is truncated");
+    v.resize(n);
+    std::memcpy(v.data(), b.data() + pos, sizeof(T) * n);
+    pos += sizeof(T) * n;
+  }
+};
+}  // namespace
+
+std::vector<std::uint8_t> BeamSet::save_history() const {
+  std::vector<std::uint8_t> b;
+  put(b, static_cast<std::uint64_t>(beams_.size()));
+  for (const Beam& bm : beams_) {
+    put(b, bm.kappa);
+    put(b, bm.D);
+    put(b, static_cast<std::uint8_t>(bm.state));
+  }
+  put_vec(b, stored_);
+  put_vec(b, damp_);
+  put_vec(b, frac_);
+  put_vec(b, fd_prev_);
+  put_vec(b, onset_shares_);
+  put_vec(b, events_);
+  put(b, static_cast<std::uint8_t>(damping_on_));
+  return b;
+}
+
+void BeamSet::restore_history(const std::vector<std::uint8_t>& blob) {
+  Reader r{blob};
+  const auto n = r.get<std::uint64_t>();
+  if (n != beams_.size())
+    throw Error("beams: checkpoint holds " + std::to_string(n) + " beams, the case " + std::to_string(beams_.size()));
+  for (Beam& bm : beams_) {
+    bm.kappa = r.get<double>();
+    bm.D = r.get<double>();
+    bm.state = static_cast<BondState>(r.get<std::uint8_t>());
+  }
+  r.get_vec(stored_);
+  r.get_vec(damp_);
+  r.get_vec(frac_);
+  r.get_vec(fd_prev_);
+  r.get_vec(onset_shares_);
+  r.get_vec(events_);
+  damping_on_ = r.get<std::uint8_t>() != 0;
+  if (r.pos != blob.size()) throw Error("beams: checkpoint history has trailing bytes");
 }
 
 }  // namespace ridgedem::bonds

@@ -73,6 +73,12 @@ class BeamSet final : public ForceTerm {
   /// should keep a safety factor or measure omega_max of the lattice.
   StabilityHint stability(const ParticleState& state) const override;
 
+  /// Exact-restart history (checkpoints): per-beam kappa, D and state, the cumulative dissipation slots, the
+  /// previous damping forces, onset shares, stored energies and the failure log. restore_history throws Error on a
+  /// blob of another beam count.
+  std::vector<std::uint8_t> save_history() const override;
+  void restore_history(const std::vector<std::uint8_t>& blob) override;
+
   std::size_t size() const { return beams_.size(); }
   const std::vector<Beam>& beams() const { return beams_; }
   const Beam& beam(std::size_t b) const { return beams_[b]; }

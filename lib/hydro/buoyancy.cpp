@@ -1,10 +1,9 @@
-// ridgedem/hydro/buoyancy.cpp — hydrostatic buoyancy by clipping at the water plane (see buoyancy.hpp).
+// ridgedem/hydro/buoyancy.cpp — hydrostatic buoyancy of the part below the water plane (see buoyancy.hpp).
 #include "hydro/buoyancy.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "geometry/mass_properties.hpp"
 #include "geometry/plane_clip.hpp"
 
 namespace ridgedem::hydro {
@@ -17,65 +16,57 @@ Buoyancy::Buoyancy(const geometry::PosedShapes* shapes, const ParticleState* sta
                    double g)
     : shapes_(shapes), state_(state), water_(water), g_(g) {}
 
-double Buoyancy::shape_volume(int shape) const {
-  // The shape table is fixed after set-up; the cache is filled once (serially, from accumulate's prologue).
-  if (shape_volume_.size() != shapes_->body.size()) {
-    shape_volume_.resize(shapes_->body.size());
-    for (std::size_t k = 0; k < shapes_->body.size(); ++k) shape_volume_[k] = geometry::volume(shapes_->body[k]);
+void Buoyancy::prepare() const {
+  // The shape table is fixed after set-up; the cache is filled once, serially.
+  if (faces_.size() != shapes_->body.size()) {
+    faces_.resize(shapes_->body.size());
+    for (std::size_t k = 0; k < shapes_->body.size(); ++k) faces_[k] = shape_faces(shapes_->body[k]);
   }
-  return shape_volume_[shape];
 }
 
-namespace {
-/// Clip-based submerged part; `fully` is set (and nothing computed) when the shape lies entirely below z_w.
-Buoyancy::Submerged clip_part(const geometry::ConvexPolyhedron& world, const geometry::Aabb& box, double zw,
-                              bool& fully) {
-  Buoyancy::Submerged s;
-  fully = false;
+Buoyancy::Submerged Buoyancy::part(const ParticleState& state, std::size_t i, Vec3& lever) const {
+  Submerged s;
+  lever.setZero();
+  const geometry::Aabb& box = shapes_->aabb[i];
+  const double zw = water_.level;
   if (box.lo.z() >= zw) return s;  // dry
+  const int shape = state.shape[i];
   if (box.hi.z() <= zw) {
-    fully = true;
+    // Body frame = principal frame with the origin at the centroid, so c_b = x and V_s = V exactly.
+    s.volume = faces_[shape].volume;
+    s.centre = state.x[i];
     return s;
   }
-  geometry::PlaneClip clip;
-  geometry::clip_by_plane(world, Vec3::UnitZ(), zw, clip);
-  s.volume = clip.volume_below;
-  s.centre = clip.centroid_below;
-  s.waterplane_area = clip.cut_area;
+  // The plane z = z_w in the body frame: n_b = R^T e_z (third row of R), n_b . r = z_w - x_z.
+  const Mat3 R = state.q[i].toRotationMatrix();
+  const Vec3 nb = R.row(2).transpose();
+  const BodyPartBelow b = part_below(shapes_->body[shape], faces_[shape], nb, zw - state.x[i].z());
+  s.volume = b.volume;
+  s.waterplane_area = b.section_area;
+  if (b.volume > 0.0) lever = R * b.centroid;
+  s.centre = state.x[i] + lever;
   return s;
 }
-}  // namespace
 
 Buoyancy::Submerged Buoyancy::submerged(std::size_t i) const {
-  bool fully = false;
-  Submerged s = clip_part(shapes_->world[i], shapes_->aabb[i], water_.level, fully);
-  if (fully) {
-    // Body frame = principal frame with the origin at the centroid, so c_b = x and V_s = V exactly.
-    s.volume = shape_volume(state_->shape[i]);
-    s.centre = state_->x[i];
-  }
-  return s;
+  prepare();
+  Vec3 lever;
+  return part(*state_, i, lever);
 }
 
 void Buoyancy::accumulate(const ForceContext&, ParticleState& state) {
   const std::size_t n = state.size();
-  if (!shapes_->body.empty()) shape_volume(0);  // fill the cache before the parallel loop
+  prepare();  // before the parallel loop
   const double rg = water_.rho_w * g_;
-  const double zw = water_.level;
 #pragma omp parallel for schedule(dynamic, 64) if (n >= kParallelMin)
   for (std::size_t i = 0; i < n; ++i) {
     if (!state.is_free(i)) continue;
-    bool fully = false;
-    Submerged s = clip_part(shapes_->world[i], shapes_->aabb[i], zw, fully);
-    if (fully) {
-      // Body frame = principal frame with the origin at the centroid, so c_b = x and V_s = V exactly.
-      s.volume = shape_volume_[state.shape[i]];
-      s.centre = state.x[i];
-    }
+    Vec3 lever;
+    const Submerged s = part(state, i, lever);
     if (s.volume <= 0.0) continue;
     const Vec3 f(0.0, 0.0, rg * s.volume);
     state.force[i] += f;
-    state.torque[i] += (s.centre - state.x[i]).cross(f);
+    state.torque[i] += lever.cross(f);
   }
 }
 
@@ -84,13 +75,14 @@ void Buoyancy::add_to_ledger(EnergyLedger& ledger) const {
   // evaluated at output/guard intervals only, so the extra clips are cheap. Dry particles contribute 0.
   const std::size_t n = std::min(shapes_->world.size(), state_->size());
   potential_.assign(n, 0.0);
-  if (!shapes_->body.empty()) shape_volume(0);
+  prepare();
   const double rg = water_.rho_w * g_;
   const double zw = water_.level;
 #pragma omp parallel for schedule(dynamic, 64) if (n >= kParallelMin)
   for (std::size_t i = 0; i < n; ++i) {
     if (!state_->is_free(i)) continue;
-    const Submerged s = submerged(i);
+    Vec3 lever;
+    const Submerged s = part(*state_, i, lever);
     potential_[i] = rg * s.volume * (zw - s.centre.z());
   }
   double sum = 0.0;

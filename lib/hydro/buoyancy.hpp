@@ -9,7 +9,11 @@
 // (with respect to translation and rotation), which is reported as EnergyLedger::buoyancy_potential so that a
 // floating body's kinetic + gravity + buoyancy energy is conserved up to the integrator's O(dt^2) error.
 // Only Motion::free particles receive buoyancy (fixed and kinematic bodies are rigid boundaries).
-// Fully submerged particles skip the clip (V_s = V, c_b = x); fully dry ones are skipped.
+// Fully submerged particles skip the clip (V_s = V, c_b = x); fully dry ones are skipped (both decided by the
+// posed AABB). The others are cut in their body frame by hydro::part_below (submerged_part.hpp): the water plane
+// is mapped to the body frame, faces wholly below use per-shape precomputed areas and centroids and only the
+// faces the plane crosses are clipped — the same divergence-theorem result as geometry::clip_by_plane, which
+// is kept for the one-off stability estimate.
 // Stability: the heave mode of each body, omega^2 = rho_w g A_wp / m, with A_wp the current waterplane area
 // (cut area) for a floating body and the xy-footprint of its world AABB (an upper bound on any horizontal
 // section) otherwise.
@@ -19,6 +23,7 @@
 
 #include "core/force_term.hpp"
 #include "geometry/posed_shapes.hpp"
+#include "hydro/submerged_part.hpp"
 #include "hydro/water.hpp"
 
 namespace ridgedem::hydro {
@@ -51,9 +56,12 @@ class Buoyancy final : public ForceTerm {
   const ParticleState* state_;
   WaterParams water_;
   double g_;
-  mutable std::vector<double> shape_volume_;  ///< cache: volume per shape-table entry (for fully submerged)
-  mutable std::vector<double> potential_;     ///< per-particle scratch for the deterministic ledger sum
-  double shape_volume(int shape) const;
+  mutable std::vector<ShapeFaces> faces_;  ///< cache: per shape-table entry, face areas/centroids and volume
+  mutable std::vector<double> potential_;  ///< per-particle scratch for the deterministic ledger sum
+  /// Fills faces_ when the shape table changed size (serially, before any parallel loop).
+  void prepare() const;
+  /// Submerged part of free particle i: volume, lever arm c_b − x (world) and waterplane area.
+  Submerged part(const ParticleState& state, std::size_t i, Vec3& lever) const;
 };
 
 }  // namespace ridgedem::hydro

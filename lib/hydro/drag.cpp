@@ -97,19 +97,26 @@ void Drag::accumulate(const ForceContext& ctx, ParticleState& state) {
       const Vec3& x = state.x[i];
       const Vec3& v = state.v[i];
       const Vec3& w = state.omega[i];
+      // Point velocity v + omega × (r − x) once per vertex (each vertex is shared by ~3 faces).
+      std::array<Vec3, geometry::ConvexPolyhedron::kMaxVertices> vel;
+      for (int k = 0; k < world.num_vertices(); ++k) vel[k] = v + w.cross(world.vertex(k) - x);
       Poly face, wet, adv;
       for (int f = 0; f < world.num_faces(); ++f) {
         if (!(mask & (1u << f))) continue;
+        const int m = world.face_size(f);
+        double zmin = m ? world.vertex(world.face_vertex(f, 0)).z() : 0.0;
+        for (int k = 1; k < m; ++k) zmin = std::min(zmin, world.vertex(world.face_vertex(f, k)).z());
+        if (zmin >= zw) continue;  // dry
         const Vec3& nf = world.normal(f);
-        face.n = world.face_size(f);
-        double umax = 0.0, zmin = face.n ? world.vertex(world.face_vertex(f, 0)).z() : 0.0;
-        for (int k = 0; k < face.n; ++k) {
-          face.p[k] = world.vertex(world.face_vertex(f, k));
-          face.u[k] = (v + w.cross(face.p[k] - x)).dot(nf);
+        face.n = m;
+        double umax = 0.0;
+        for (int k = 0; k < m; ++k) {
+          const int vk = world.face_vertex(f, k);
+          face.p[k] = world.vertex(vk);
+          face.u[k] = vel[vk].dot(nf);
           umax = std::max(umax, face.u[k]);
-          zmin = std::min(zmin, face.p[k].z());
         }
-        if (umax <= 0.0 || zmin >= zw) continue;  // retreating everywhere or dry
+        if (umax <= 0.0) continue;  // retreating everywhere
         const Poly* wetted = &face;
         if (!fully) {
           clip(face, wet, [zw](const Poly& P, int k) { return P.p[k].z() - zw; });
