@@ -45,5 +45,8 @@ function(ridgedem_rung)
   if(NOT R_TIMEOUT)
     set(R_TIMEOUT 600)
   endif()
-  set_tests_properties(${R_NAME} PROPERTIES LABELS "${R_LABEL};verification;${R_EXTRA_LABELS}" TIMEOUT ${R_TIMEOUT})
+  # Passive OpenMP waiting: ctest runs two rungs at once on 2 cores, and spinning threads of one rung then starve
+  # the other (measured: 94 s vs 5 s wall for the ridging rung). Results do not depend on the wait policy.
+  set_tests_properties(${R_NAME} PROPERTIES LABELS "${R_LABEL};verification;${R_EXTRA_LABELS}" TIMEOUT ${R_TIMEOUT}
+                       ENVIRONMENT "OMP_WAIT_POLICY=passive")
 endfunction()

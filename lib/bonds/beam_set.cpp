@@ -3,6 +3,8 @@
 
 #include <cstring>
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -203,12 +205,29 @@ void BeamSet::add_to_ledger(EnergyLedger& ledger) const {
 }
 
 StabilityHint BeamSet::stability(const ParticleState& s) const {
+  // Two estimates, the more restrictive wins:
+  // (1) the worst two-particle mode of a single beam (axial, torsion, two bending pairs) with its own damping ratio;
+  // (2) a LATTICE BOUND. With M' = diag(m, m, m, I_min, I_min, I_min) per particle (I_min = smallest principal
+  //     moment, so M' <= M and the eigenvalues of M'^-1 K bound those of M^-1 K from above) and
+  //     K = Σ_b K_b with every K_b positive semi-definite on its two particles,
+  //       x^T M'^-1/2 K M'^-1/2 x <= Σ_b λ_b (|x_i|² + |x_j|²) <= (max_p Σ_{b∋p} λ_b) |x|²,
+  //     λ_b = λ_max of beam b's mass-scaled 12×12 local stiffness (rotation invariant since M' is isotropic per
+  //     particle). So ω_max² <= max_p Σ_{b∋p} λ_b. A lattice mode is up to ~√(beams per particle) faster than the
+  //     worst single pair, which (1) alone misses (measured: the pair estimate exceeded the true limit of a
+  //     tessellated floe by 1.6–1.9×, verification/floe/test_floe_stable_step.cpp). The damping ratio at that
+  //     frequency: the damping matrix C = Σ_b β_b K_b (axial-group β of each beam: the fastest lattice modes are
+  //     axial-dominated) obeys the same bound, c = λ_max(M'^-1 C) <= max_p Σ_{b∋p} β_b λ_b, and ζ = c / (2 ω)
+  //     at the bounding ω (the largest β at the particle times ω/2 instead gave 4× too small a step against the
+  //     measured limit). Not rigorous for the damped limit (c and ω may belong to different modes): the floe
+  //     rung checks it against the measured limit.
   static const char* group[4] = {"axial", "torsion", "bending about e2", "bending about e3"};
   StabilityHint best;
   double best_dt = std::numeric_limits<double>::infinity();
+  std::vector<double> lam_sum(s.size(), 0.0), beta_max(s.size(), 0.0);
   for (std::size_t b = 0; b < beams_.size(); ++b) {
-    if (beams_[b].state == BondState::broken) continue;
-    const auto modes = beam_modes(beams_[b], s);
+    const Beam& bm = beams_[b];
+    if (bm.state == BondState::broken) continue;
+    const auto modes = beam_modes(bm, s);
     for (int g = 0; g < 4; ++g) {
       const double zeta = damping_on_ ? modes[g].zeta : 0.0;
       const double dt = damped_step_limit(modes[g].omega, zeta);
@@ -218,6 +237,40 @@ StabilityHint BeamSet::stability(const ParticleState& s) const {
         best.zeta = zeta;
         best.where = "beam " + std::to_string(b) + " " + group[g];
       }
+    }
+    const Eigen::Matrix<double, 12, 12> K = (1.0 - bm.D) * local_stiffness(bm);
+    Eigen::Matrix<double, 12, 1> w;
+    const int id[2] = {bm.i, bm.j};
+    for (int a = 0; a < 2; ++a) {
+      const int p = id[a];
+      const bool free = s.is_free(p);
+      const double wm = free ? 1.0 / std::sqrt(s.mass[p]) : 0.0;
+      const double wi = free ? 1.0 / std::sqrt(s.inertia[p].minCoeff()) : 0.0;
+      for (int d = 0; d < 3; ++d) {
+        w(6 * a + d) = wm;
+        w(6 * a + 3 + d) = wi;
+      }
+    }
+    const Eigen::Matrix<double, 12, 12> A = w.asDiagonal() * K * w.asDiagonal();
+    const double lam = Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 12, 12>>(A, Eigen::EigenvaluesOnly)
+                           .eigenvalues()
+                           .maxCoeff();
+    const double beta = damping_on_ ? bm.beta[0] : 0.0;  // axial group: the fastest lattice modes are axial
+    for (int p : id) {
+      lam_sum[p] += std::max(lam, 0.0);
+      beta_max[p] += beta * std::max(lam, 0.0);  // Σ β_b λ_b: the same bound for the damping matrix Σ β_b K_b
+    }
+  }
+  for (std::size_t p = 0; p < s.size(); ++p) {
+    if (!(lam_sum[p] > 0.0)) continue;
+    const double omega = std::sqrt(lam_sum[p]);
+    const double zeta = 0.5 * beta_max[p] / omega;  // c / (2 ω) with c <= Σ β_b λ_b
+    const double dt = damped_step_limit(omega, zeta);
+    if (dt < best_dt) {
+      best_dt = dt;
+      best.omega = omega;
+      best.zeta = zeta;
+      best.where = "beam lattice at particle " + std::to_string(p);
     }
   }
   return best;

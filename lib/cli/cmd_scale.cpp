@@ -58,7 +58,8 @@ std::string mark_overrides(const std::string& text, const std::vector<std::strin
       const std::string path = section + "." + line.substr(0, eq);
       for (const auto& p : paths)
         if (p == path) {
-          line += "  # <- --set override after scaling (not scaled)";
+          line += line.find('#') == std::string::npos ? "  # <- --set override after scaling (not scaled)"
+                                                      : " <- --set override after scaling (not scaled)";
           break;
         }
     }
@@ -95,7 +96,11 @@ int run_scale(const std::vector<std::string>& argv) {
     << "#   densities, g, friction, ratios, angles, k_V (N m^-3) unchanged; unscaled keys (counts, seeds, names) "
        "untouched.\n"
     << "# command: " << command << "\n";
-  for (const auto& n : scaled.notes) h << "# " << n << "\n";
+  for (const auto& n : scaled.notes) {
+    bool overridden = false;  // a note on a key that --set replaced would mislead
+    for (const auto& o : overrides) overridden = overridden || n.rfind(override_path(o) + " ", 0) == 0;
+    if (!overridden) h << "# " << n << "\n";
+  }
   if (!overrides.empty()) {
     h << "# overrides applied AFTER scaling (values at the new scale, not scaled); derived values above are not\n"
       << "#   re-derived from them (pass e.g. --set ice.G_f=auto for that):\n";

@@ -69,8 +69,9 @@ std::vector<std::string> resolve_derived_defaults(CaseValues& values) {
   const double sigma_f = values.number("ice", "sigma_f");
   auto set = [&](const char* sec, const char* key, double x) {
     values.sections[sec][0][key] = x;
-    notes.push_back(std::string(sec) + "." + key + " = " + format_number(x) + " (was \"auto\": " +
-                    rule_for(std::string(sec) + "." + key, "auto")->reason + ", resolved before scaling)");
+    notes.push_back(std::string(sec) + "." + key + " = \"auto\" resolved BEFORE scaling to " + format_number(x) +
+                    " at the source scale (" + rule_for(std::string(sec) + "." + key, "auto")->reason +
+                    "), then scaled like any value");
   };
   if (is_word(values, "ice", "tau_f", "auto")) set("ice", "tau_f", sigma_f);
   if (is_word(values, "ice", "G_f", "auto")) set("ice", "G_f", sigma_f * sigma_f * cell / E);

@@ -10,10 +10,11 @@
 // Method: a linear solve (dynamic relaxation, unbreakable copy) at P_pred gives the largest stress-to-strength
 // ratio s_max over all beams; by linearity P_fail = P_pred / s_max. The load is then raised in steps on the
 // breakable lattice (relaxed at each step, increments shrinking to 0.5 % so that the pseudo-dynamic overshoot of
-// dynamic relaxation, which the failure history does see, stays below the margin): at 0.98 P_fail no beam has yielded, at 1.02 P_fail the first
-// softening-onset event is the predicted beam, at the root and in tension.
-// Measured (seeds 1..3): P_fail / P_pred = 0.865, 0.765, 0.764 (s_max = 1.16, 1.31, 1.31): the lattice's stress concentration at the clamp (random
-// face orientations: beams at an angle to the strip carry more moment per unit face width than the continuum,
+// dynamic relaxation, which the failure history does see, stays below the margin): at 0.98 P_fail no beam has
+// yielded, at 1.02 P_fail the first softening-onset event is the predicted beam, at the root and in tension.
+// Measured (seeds 1..3): P_fail / P_pred = 0.865, 0.765, 0.764 (s_max = 1.16, 1.31, 1.31): the lattice's stress
+// concentration at the clamp (random face orientations: beams at an angle to the strip carry more moment per
+// unit face width than the continuum,
 // and the rigid clamp concentrates moment on the first row of faces) makes it < 1.
 // Tolerances: the band on P_fail/P_pred is the measured 3-seed range widened by the seed scatter (see the
 // constants below); the bracket 0.98/1.02 is tight compared with it because the response is linear up to onset

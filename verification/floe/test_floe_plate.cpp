@@ -13,13 +13,18 @@
 // Static equilibrium is reached by a damped dynamic run: a test-only mass-proportional damper
 // F = -c m v, M = -c J omega with c = 2 omega_heave (omega_heave = sqrt(rho_w g / (rho_i h)): every mode of the
 // floating sheet has omega >= omega_heave, so all decay at least like e^{-omega_heave t}) — velocity-dependent
-// only, so it does not change the equilibrium; the run stops after 3.5 s (>= 11 / omega_heave) and the rest
-// state is confirmed by the change of w over the last 0.5 s.
+// only, so it does not change the equilibrium; the run stops after 3 s (~10 / omega_heave) and the rest
+// state is confirmed by the change of w over the last 0.5 s (measured 3e-5 relative).
+// Measured: w0 / w_ref = 1.0512, 1.0518 (seeds 7, 8): the lattice sheet is ~5 % more flexible under a point
+// load than the continuum plate with the strip-measured D_eff (of which ~0.5 % is the bulk-vs-strip difference
+// of D_eff, the rest the local flexibility of the loaded cell's beams).
 // Tolerance: the lattice is a discrete plate with l / dbar = 4: the load acts on one rigid cell (radius ~0.5 dbar,
 // for which the distributed-load centre deflection is lower by ~(2/pi)(c/l)^2 |ln(c/2l)| ~ 3 %), the foundation
 // is lumped per cell and D_eff carries its ~1 % width dependence (test_floe_moduli); the expected departure is
 // O((dbar/l)^2) ~ 5 %. The band (see kBand) is set from that; a wrong D (e.g. the nominal D instead of D_eff,
-// -10 % in w) or a missing rotational coupling would leave it.
+// -10 % in w) or a missing rotational coupling would leave it. Since the run is deterministic per seed, a second
+// band kRegression = +-1 % around the measured 1.0515 guards the value itself (a 2 % change of the lattice's D;
+// the seed scatter of D_eff, 0.35 %, moves w by 0.2 %, and the two seeds differ by 0.06 %).
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
@@ -33,7 +38,9 @@ using namespace ridgedem::verify::floe;
 
 namespace {
 
-constexpr double kBand = 0.08;
+constexpr double kBand = 0.08;        // lattice vs continuum (see header)
+constexpr double kMeasured = 1.0515;  // w0 / w_ref measured (seeds 7, 8: 1.0512, 1.0518)
+constexpr double kRegression = 0.01;  // deterministic per seed; 3 x the D_eff seed scatter in w (see header)
 
 /// Mass-proportional damper on all free particles (test only); books its dissipation as `drag`.
 class MassDamper final : public ForceTerm {
@@ -86,7 +93,8 @@ TEST_CASE("floating sheet under a point load: Winkler plate deflection P/(8 sqrt
   bonds::BeamMaterial mat;
   mat.E = E;
   mat.nu = nu;
-  Patch p = make_patch(2 * half, 2 * half, h, dbar, 7, mat, -rho_i / rho_w * h, rho_i);
+  for (std::uint64_t seed : {7, 8}) {
+  Patch p = make_patch(2 * half, 2 * half, h, dbar, seed, mat, -rho_i / rho_w * h, rho_i);
   integrate::System sys = std::move(p.sys);
   sys.environment.gravity = Vec3(0, 0, -g);
   sys.environment.water.enabled = true;
@@ -105,9 +113,9 @@ TEST_CASE("floating sheet under a point load: Winkler plate deflection P/(8 sqrt
   sp.dt_auto = true;
   sp.dt_safety = 0.35;  // the estimate is not a lattice bound (test_floe_stable_step): keep a margin
   integrate::Simulation sim(std::move(sys), sp);
-  sim.run_until(3.0);
+  sim.run_until(2.5);
   const double w_a = z0 - sim.system().state.x[c].z();
-  sim.run_until(3.5);
+  sim.run_until(3.0);
   const double w = z0 - sim.system().state.x[c].z();
   const double w_ref = P / (8.0 * std::sqrt(D * k));
   double zmin = 1e9, zmax = -1e9;
@@ -115,11 +123,14 @@ TEST_CASE("floating sheet under a point load: Winkler plate deflection P/(8 sqrt
     zmin = std::min(zmin, sim.system().state.x[i].z());
     zmax = std::max(zmax, sim.system().state.x[i].z());
   }
-  std::printf("%zu cells, dt %.3e s, %lld steps: w0 = %.5e m (3.0 s: %.5e), reference %.5e m, ratio %.4f; "
+  std::printf("seed %llu: %zu cells, dt %.3e s, %lld steps: w0 = %.5e m (2.5 s: %.5e), reference %.5e m, ratio %.4f; "
               "l = %.2f m, half-width/l = %.1f, centroid z range [%.4f, %.4f]\n",
-              n, sim.dt(), static_cast<long long>(sim.step_index()), w, w_a, w_ref, w / w_ref, l, half / l, zmin,
+              static_cast<unsigned long long>(seed), n, sim.dt(), static_cast<long long>(sim.step_index()), w, w_a,
+              w_ref, w / w_ref, l, half / l, zmin,
               zmax);
   CHECK(std::abs(w - w_a) < 2e-3 * w);       // at rest
   CHECK(w < 0.5 * 0.07 * h);                  // well below the freeboard
   CHECK(std::abs(w / w_ref - 1.0) < kBand);
+  CHECK(std::abs(w / w_ref - kMeasured) < kRegression);
+  }
 }

@@ -1,15 +1,17 @@
 // Rung `beam` (floe level) — the stable time step of a damped tessellated beam lattice.
 //
-// STATUS: the last claim below FAILS (estimate/measured = 1.64 and 1.80 for seeds 1, 2): the per-beam two-particle
-// estimate of BeamSet::stability is not a bound for the lattice, so a given dt between the true limit and the
+// STATUS: the safety claim below (estimate <= limit) FAILS (estimate/measured = 1.64 and 1.81 for seeds 1, 2):
+// the per-beam two-particle estimate of BeamSet::stability is not a bound for the lattice, so a given dt
+// between the true limit and the
 // estimate is accepted by the Simulation and blows up (the guard then catches it). dt = auto (0.5 x estimate) is
-// safe here (0.82 and 0.90 of the limit). Reported to the lead; the assertion is kept, not loosened.
+// safe here (0.82 and 0.90 of the limit) but only just: on a 277-cell floe (hidden case "[.large]") the ratio is
+// 1.86, i.e. dt_auto = 0.93 of the limit. Reported to the lead; the assertion is kept, not loosened.
 //
-// Claim: for a small tessellated floe (7.5 m x 4.5 m, dbar = 1.5 m, h = 1 m, E = 1 GPa, 17 cells, the cell nearest the centre fixed so that
-// there are no rigid-body modes) with the
-// default beam damping (stiffness-proportional, zeta = 0.75 on each beam's two-particle axial mode, model.md §2.4)
-// the Simulation's stable-step estimate (integrate/stable_step.hpp: min over beams of the damped two-particle
-// limit (2/omega)(sqrt(1+zeta^2) - zeta)) is SAFE, i.e. <= the actual central-difference limit, and not absurdly
+// Claim: for a small tessellated floe (7.5 m x 4.5 m, dbar = 1.5 m, h = 1 m, E = 1 GPa, 17 cells, the cell
+// nearest the centre fixed so that there are no rigid-body modes) with the default beam damping
+// (stiffness-proportional, zeta = 0.75 on each beam's two-particle axial mode, model.md §2.4) the Simulation's
+// stable-step estimate (integrate/stable_step.hpp: min over beams of the damped two-particle limit
+// (2/omega)(sqrt(1+zeta^2) - zeta)) is SAFE, i.e. <= the actual central-difference limit, and not absurdly
 // conservative; a step just above the actual limit is caught by the InstabilityGuard as an InstabilityError with
 // a finite last good state.
 // Reference (independent of the estimate): the actual limit dt_run is measured by bisection on dt of short runs
@@ -36,11 +38,11 @@ using namespace ridgedem::verify::floe;
 
 namespace {
 
-integrate::System lattice(std::uint64_t seed) {
+integrate::System lattice(std::uint64_t seed, double L = 7.5, double W = 4.5) {
   bonds::BeamMaterial mat;
   mat.E = 1.0e9;
   mat.nu = 0.3;
-  Patch p = make_patch(7.5, 4.5, 1.0, 1.5, seed, mat, -0.5);
+  Patch p = make_patch(L, W, 1.0, 1.5, seed, mat, -0.5);
   integrate::System sys = std::move(p.sys);
   sys.state.motion[p.centre] = Motion::fixed;  // removes the rigid-body modes (see header)
   sys.environment.gravity = Vec3::Zero();
@@ -70,8 +72,8 @@ integrate::SimulationParams params(double dt, bool guard) {
 }
 
 /// True if a 3000-step run at dt lets the perturbation grow by > 1e3 (or blow up).
-bool grows(std::uint64_t seed, double dt) {
-  integrate::System sys = lattice(seed);
+bool grows(std::uint64_t seed, double dt, double L = 7.5, double W = 4.5) {
+  integrate::System sys = lattice(seed, L, W);
   const double a0 = amplitude(sys.state);
   integrate::Simulation sim(std::move(sys), params(dt, false));
   for (int k = 0; k < 3000; ++k) {
@@ -131,5 +133,21 @@ TEST_CASE("floe lattice: damped stable-step estimate vs measured limit; guard ab
     REQUIRE(sim.last_good() != nullptr);
     std::string what;
     CHECK(integrate::InstabilityGuard::first_non_finite(sim.last_good()->state, what) == -1);
+  }
+}
+
+TEST_CASE("larger lattice: estimate vs run-measured limit (documentation)", "[.large]") {
+  for (double L : {15.0, 30.0}) {
+    const double W = 0.6 * L;
+    integrate::System sys0 = lattice(1, L, W);
+    const std::size_t n = sys0.state.size();
+    integrate::Simulation probe(std::move(sys0), params(1e-9, false));
+    const double est = probe.stable_step().dt_crit;
+    double lo = 0.1 * est, hi = 4.0 * est;
+    for (int it = 0; it < 12; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (grows(1, mid, L, W) ? hi : lo) = mid;
+    }
+    std::printf("%zu cells: estimate/measured = %.3f\n", n, est / (0.5 * (lo + hi)));
   }
 }
