@@ -13,6 +13,7 @@
 // growth per step is ~ 3 (dt/dt_c - 1), so 6000 steps resolve ~1e-3).
 // Also asserted: the damped limit is well below 2/omega (damping matters), and the undamped case gives 2/omega.
 #include <catch2/catch.hpp>
+#include <limits>
 
 #include "beam_fixtures.hpp"
 #include "common/tolerance.hpp"
@@ -82,18 +83,35 @@ double measured_limit(bonds::BeamSet& set, const ParticleState& s, double guess)
 }  // namespace
 
 TEST_CASE("damped stable step of a bonded pair: prediction equals measurement", "[beam][stability]") {
+  // The two-particle mode formula (bonds::beam_modes + damped_step_limit) is exact for a pair and must equal the
+  // measured limit to 1 % (bisection resolution). BeamSet::stability returns the smaller of it and a lattice bound
+  // (max over particles of the summed mass-scaled beam eigenvalues, see beam_set.cpp), which must be safe
+  // (<= measured) and, for a pair, not far below it (>= 0.7 × measured: the bound uses the smallest principal
+  // inertia for every rotation and the axial-group damping, measured 0.84 for the stubby pair).
   for (double L0 : {0.15, 0.06}) {  // slender-ish (axial limits) and stubby (bending-shear may limit)
     std::vector<bonds::Beam> beams;
     const ParticleState s = make_pair(L0, 0.12, 0.1, beams);
     bonds::BeamSet set(beams, s);  // stiffness_proportional, zeta = 0.75
+    double dt_pred = std::numeric_limits<double>::infinity(), zeta_lim = 0.0, omega_lim = 0.0;
+    for (const auto& m : bonds::beam_modes(set.beam(0), s)) {
+      const double dt = bonds::damped_step_limit(m.omega, m.zeta);
+      if (dt < dt_pred) {
+        dt_pred = dt;
+        zeta_lim = m.zeta;
+        omega_lim = m.omega;
+      }
+    }
     const StabilityHint hint = set.stability(s);
-    const double dt_pred = bonds::damped_step_limit(hint.omega, hint.zeta);
-    INFO("L0 = " << L0 << " limiting mode: " << hint.where << " omega " << hint.omega << " zeta " << hint.zeta);
-    CHECK(hint.zeta > 0.5);
-    CHECK(dt_pred < 0.8 * 2.0 / hint.omega);  // damping matters for the limit
+    const double dt_set = bonds::damped_step_limit(hint.omega, hint.zeta);
+    INFO("L0 = " << L0 << " pair limit " << dt_pred << " (omega " << omega_lim << ", zeta " << zeta_lim
+                 << "); BeamSet: " << hint.where << " -> " << dt_set);
+    CHECK(zeta_lim > 0.5);
+    CHECK(dt_pred < 0.8 * 2.0 / omega_lim);  // damping matters for the limit
     const double dt_meas = measured_limit(set, s, dt_pred);
     INFO("predicted " << dt_pred << " measured " << dt_meas);
     CHECK(dt_meas == Approx(dt_pred).epsilon(1e-2));
+    CHECK(dt_set <= dt_meas);
+    CHECK(dt_set >= 0.7 * dt_meas);
     // Explicit check on both sides.
     CHECK(growth(set, s, 0.97 * dt_pred, 6000, 7) < 1.0);
     CHECK(growth(set, s, 1.03 * dt_pred, 6000, 7) > 1e4);

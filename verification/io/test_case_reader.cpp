@@ -175,6 +175,9 @@ TEST_CASE("the resolved case text is complete and reads back bit for bit", "[io]
   // every applicable key appears explicitly
   for (const auto& k : scene::case_schema().keys()) {
     if (!k.when_key.empty()) continue;
+    // optional sections ([ridging], [ice], [contact]) absent from this body case are absent from the text too
+    if (const auto* sec = scene::case_schema().section(k.section); sec && sec->optional && !c.values.count(k.section))
+      continue;
     INFO(k.path());
     CHECK(contains(text, "\n" + k.name + " = "));
   }
