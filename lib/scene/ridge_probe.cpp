@@ -48,25 +48,26 @@ RidgeProfile RidgeProbe::profile(const ParticleState& s, const geometry::PosedSh
       }
     }
   }
-  // Remove the rigid floe's thickness from the entire profile, as the paper does (§3.1: "the thickness of the
-  // rigid floe is subtracted from the entire profile"; D is the deepest keel point with it subtracted).
+  // Keel depth with the rigid floe's thickness removed from the entire profile, as the paper does (§3.1: "the
+  // thickness of the rigid floe is subtracted from the entire profile"; D is the deepest keel point with it
+  // subtracted). The stored bottom stays the raw lowest ice point (the analysis subtracts t_r itself).
   double first = std::numeric_limits<double>::infinity(), last = -first;
+  double dmax = -std::numeric_limits<double>::infinity();
   const double tr = p.rigid_thickness;
   for (int b = 0; b < nbins_; ++b) {
     const double xc = r.x[b];
-    const double cover = tr;
     for (int l = 0; l < 3; ++l) {
-      double& u = r.bottom[l][b];
+      const double u = r.bottom[l][b];
       if (std::isnan(u)) continue;
-      u += cover;
-      const double depth = p.water_level - u;
-      r.D = std::max(r.D, depth);
+      const double depth = p.water_level - u - tr;
+      dmax = std::max(dmax, depth);
       if (depth > 2.0 * p.h) {
         first = std::min(first, xc - 0.5 * bin_);
         last = std::max(last, xc + 0.5 * bin_);
       }
     }
   }
+  r.D = std::isfinite(dmax) ? dmax : 0.0;
   r.W = last > first ? last - first : 0.0;
   return r;
 }

@@ -26,8 +26,8 @@ struct RidgeProfile {
   std::vector<double> x;                      ///< bin centres [m]
   std::array<double, 3> line_y{};             ///< [m]
   std::array<std::vector<double>, 3> top;     ///< highest ice top per bin [m] (NaN = no ice)
-  std::array<std::vector<double>, 3> bottom;  ///< lowest ice bottom per bin + t_r (rigid thickness removed) [m] (NaN = none)
-  double D = 0.0;                             ///< keel depth [m]
+  std::array<std::vector<double>, 3> bottom;  ///< lowest ice bottom per bin (raw z) [m] (NaN = none)
+  double D = 0.0;                             ///< keel depth, rigid thickness removed (negative before a keel forms) [m]
   double W = 0.0;                             ///< keel width (depth > 2 h) [m]
 };
 
