@@ -93,7 +93,7 @@ BuiltScene build_scene(const CaseSpec& spec) {
                   : rs.is_ice[i]                          ? "ice[" + std::to_string(i) + "]"
                                                           : "side_floe";
       info.mass = sys.state.mass[i];
-      info.volume = info.mass / (rs.is_ice[i] ? rs.params.ice_density : rs.params.ice_density);
+      info.volume = info.mass / rs.params.ice_density;  // every ridging body has the ice density
       const geometry::Aabb box = sys.shapes->body[sys.state.shape[i]].transformed(sys.state.pose(i)).aabb();
       info.bottom = box.lo.z();
       info.top = box.hi.z();
