@@ -65,6 +65,23 @@ void print_case(const std::string& path, const std::vector<std::string>& overrid
               << ", Cauchy number Ca = rho_i v^2 / E = " << p.ice_density * p.velocity * p.velocity / p.material.E
               << "\n  pushed distance at the end delta = v * duration = " << p.velocity * spec.run.duration << " m\n";
   }
+  for (std::size_t f = 0; f < built.floes.size() && f < spec.floes.size(); ++f) {
+    const auto& fi = built.floes[f];
+    const auto& fs = spec.floes[f];
+    const auto& t = fs.floe.tessellation;
+    std::cout << fi.name << ": " << motion_name(fs.floe.motion) << ", " << fi.particles.size() << " cells, "
+              << fi.n_beams << " beams, " << t.length << " x " << t.width << " m, thickness " << t.z_top - t.z_bottom
+              << " m, cell size d = " << t.mean_size << " m (mean neighbour distance "
+              << fi.tessellation.mean_neighbour_distance << " m, Lloyd " << fi.tessellation.lloyd_iterations
+              << " iterations" << (fi.tessellation.converged ? "" : ", NOT converged") << ")\n"
+              << "  E = " << fs.floe.material.E << " Pa, sigma_f = " << fs.floe.material.sigma_f
+              << " Pa, tau_f = " << fs.floe.material.tau_f << " Pa, G_f = " << fs.floe.material.G_f << " J/m^2\n";
+  }
+  if (built.interactions.contact && !built.ridging) {
+    const auto& cp = built.interactions.contact->params();
+    std::cout << "contact: " << cp.law << ", k_V = " << cp.k_v << " N/m^3, A_ref = " << cp.a_ref
+              << " m^2, skin = " << cp.skin << " m\n";
+  }
   for (std::size_t i = 0; i < spec.bodies.size() && i < built.bodies.size(); ++i) {
     const auto& b = built.bodies[i];
     std::cout << b.name << ": " << motion_name(spec.bodies[i].motion) << ", volume " << b.volume << " m^3, mass "

@@ -60,7 +60,14 @@ void InstabilityGuard::check(const ParticleState& s, const EnergyLedger& e, doub
   const double S = std::abs(e.kinetic) + std::abs(e.beam_elastic) + std::abs(e.contact_elastic) +
                    std::abs(e.dissipated()) + std::abs(e.work_in);
   const double U = e.gravity_potential + e.buoyancy_potential;
-  const double floor = 1e-9 * (std::abs(e.gravity_potential) + std::abs(e.buoyancy_potential)) + 1e-300;
+  // Round-off floor: 1e-9 of the potentials and of the kinetic energy of the prescribed (kinematic) bodies,
+  // which is outside the ledger but sets the scale of the round-off that a rigidly moving bonded body leaves in
+  // its beams (a kinematic floe alone has H ~ 1e-22 J of such noise and nothing else to compare it with).
+  double prescribed_kinetic = 0.0;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (s.motion[i] == Motion::kinematic) prescribed_kinetic += 0.5 * s.mass[i] * s.v[i].squaredNorm();
+  const double floor =
+      1e-9 * (std::abs(e.gravity_potential) + std::abs(e.buoyancy_potential) + prescribed_kinetic) + 1e-300;
   if (!h_.empty()) {
     // With a single earlier record (the first check of a run) its potential spread is taken up to now.
     double h_min = H, s_max = 0.0, u_min = h_.front().potential, u_max = u_min;

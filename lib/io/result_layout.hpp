@@ -23,7 +23,14 @@
 //   While running the file is "<name>.part"; it is renamed to <name> when complete.
 //   /profiles/<k>    ridge profiles at requested delta (see scene/ridging): attribute delta; datasets x, top, bottom
 //                    (lines × bins), D, W
-//   /failures        datasets time, delta, beam, x, y, z, mode (0 tension, 1 shear, 2 mixed)
+//   /failures        datasets time, [delta (ridging only)], beam, x, y, z, mode (0 tension, 1 shear, 2 mixed), kind
+//                    (0 softening onset, 1 broken), tension_share, shear_share; written for every case with beams
+//   /beams           the beam list of a case with beams ([ridging] or [[floe]]): i, j (node particles), L0 [m],
+//                    b, h [m] (section), x0 (B×3, initial face centroid, world [m]), floe (index of the [[floe]]
+//                    table, 0 for ridging); attribute count
+//   /snapshots/<k>   of a case with beams also: beam_state (B, uint8: 0 intact, 1 softening, 2 broken) and
+//                    beam_damage (B, float64 damage D ∈ [0, 1])
+//   Series of cases with interactions: n_contacts (contact), n_broken and n_softening (beams).
 #pragma once
 
 namespace ridgedem::io::layout {
@@ -34,6 +41,7 @@ inline constexpr const char* kSnapshots = "/snapshots";
 inline constexpr const char* kShapes = "/shapes";
 inline constexpr const char* kProfiles = "/profiles";
 inline constexpr const char* kFailures = "/failures";
+inline constexpr const char* kBeams = "/beams";
 // Names the reader (io/result_reader) relies on. Optional /meta attributes the analysis uses when present (the
 // CLI can supply them otherwise): h [m] deformable ice thickness, ridge_length [m] (= floe width L),
 // rigid_thickness [m], synthetic (int, 1 = generated placeholder data).

@@ -204,6 +204,11 @@ void ResultWriter::write_snapshot(const SnapshotView& s) {
         for (int c = 0; c < 3; ++c) verts.push_back(p.vertex(i)[c]);
     h5::write_dataset(g, "vertices", verts.data(), {static_cast<hsize_t>(verts.size() / 3), 3});
   }
+  if (s.beam_state) {
+    h5::write_dataset(g, "beam_state", s.beam_state->data(), {static_cast<hsize_t>(s.beam_state->size())});
+    if (s.beam_damage)
+      h5::write_dataset(g, "beam_damage", s.beam_damage->data(), {static_cast<hsize_t>(s.beam_damage->size())});
+  }
   m.snapshot_times.push_back(s.time);
 }
 

@@ -60,6 +60,8 @@ struct SnapshotView {
   const std::vector<Vec3>* v = nullptr;
   const std::vector<Vec3>* omega = nullptr;
   const std::vector<geometry::ConvexPolyhedron>* world = nullptr;  ///< posed shapes (for vertices), optional
+  const std::vector<std::uint8_t>* beam_state = nullptr;  ///< per beam: 0 intact, 1 softening, 2 broken; optional
+  const std::vector<double>* beam_damage = nullptr;       ///< per beam: damage D ∈ [0, 1]; optional
 };
 
 class ResultWriter {

@@ -29,7 +29,7 @@ using Clock = std::chrono::steady_clock;
 const std::vector<std::string> kResumeMutable = {"run.duration", "run.threads", "output.checkpoint_every",
                                                  "output.checkpoint_wall_interval", "output.checkpoint_file"};
 
-std::vector<SeriesColumn> series_columns(bool ridging) {
+std::vector<SeriesColumn> series_columns(bool ridging, const scene::Interactions& ix) {
   std::vector<SeriesColumn> c = {{"time", "s", {}}, {"step", "1", {}}};
   for (const char* e : {"E_kinetic", "E_gravity_potential", "E_buoyancy_potential", "E_beam_elastic",
                         "E_contact_elastic", "E_work_in", "E_beam_damping", "E_fracture", "E_contact_viscous",
@@ -45,28 +45,38 @@ std::vector<SeriesColumn> series_columns(bool ridging) {
     c.push_back({"n_softening", "1", {}});
     c.push_back({"D", "m", {}});
     c.push_back({"W", "m", {}});
+  } else {
+    if (ix.contact) c.push_back({"n_contacts", "1", {}});
+    if (ix.beams) {
+      c.push_back({"n_broken", "1", {}});
+      c.push_back({"n_softening", "1", {}});
+    }
   }
   return c;
 }
 
 std::vector<double> series_row(const integrate::Simulation& sim, const scene::RidgingScene* rs,
-                               const scene::RidgeProbe* probe) {
+                               const scene::RidgeProbe* probe, const scene::Interactions& ix) {
   const EnergyLedger e = sim.ledger();
   std::vector<double> row = {sim.time(), static_cast<double>(sim.step_index()), e.kinetic, e.gravity_potential,
                              e.buoyancy_potential, e.beam_elastic, e.contact_elastic, e.work_in, e.beam_damping,
                              e.fracture, e.contact_viscous, e.contact_plastic, e.contact_friction, e.drag, e.stored(),
                              e.dissipated(), e.stored() + e.dissipated() - e.work_in};
+  std::size_t broken = 0, softening = 0;
+  if (ix.beams)
+    for (std::size_t b = 0; b < ix.beams->size(); ++b) {
+      broken += ix.beams->state(b) == bonds::BondState::broken;
+      softening += ix.beams->state(b) == bonds::BondState::softening;
+    }
   if (rs) {
     const ParticleState& s = sim.system().state;
-    std::size_t broken = 0, softening = 0;
-    for (std::size_t b = 0; b < rs->beams->size(); ++b) {
-      broken += rs->beams->state(b) == bonds::BondState::broken;
-      softening += rs->beams->state(b) == bonds::BondState::softening;
-    }
     const scene::RidgeProfile prof = probe->profile(s, *sim.system().shapes, sim.time());
     row.insert(row.end(), {probe->delta(sim.time()), probe->ridging_force(s), probe->pusher_force(s),
                            static_cast<double>(rs->contact->carrying_contacts()), static_cast<double>(broken),
                            static_cast<double>(softening), prof.D, prof.W});
+  } else {
+    if (ix.contact) row.push_back(static_cast<double>(ix.contact->carrying_contacts()));
+    if (ix.beams) row.insert(row.end(), {static_cast<double>(broken), static_cast<double>(softening)});
   }
   return row;
 }
@@ -88,13 +98,14 @@ GroupData profile_group(std::size_t k, const scene::RidgeProfile& p) {
   return g;
 }
 
-GroupData failure_group(const scene::RidgingScene& rs) {
+/// Every bond event; delta (= v t) only for a ridging run.
+GroupData failure_group(const bonds::BeamSet& beams, const scene::RidgingScene* rs) {
   GroupData g;
   g.path = layout::kFailures;
   std::vector<double> t, delta, beam, x, y, z, mode, kind, ts, ss;
-  for (const auto& e : rs.beams->events()) {
+  for (const auto& e : beams.events()) {
     t.push_back(e.time);
-    delta.push_back(rs.params.velocity * e.time);
+    if (rs) delta.push_back(rs->params.velocity * e.time);
     beam.push_back(e.beam);
     x.push_back(e.position.x());
     y.push_back(e.position.y());
@@ -105,10 +116,38 @@ GroupData failure_group(const scene::RidgingScene& rs) {
     ss.push_back(e.shear_share);
   }
   g.attrs = {{"count", static_cast<double>(t.size())}};
-  g.datasets = {{"time", t, {}, "s"},         {"delta", delta, {}, "m"}, {"beam", beam, {}, "1"},
-                {"x", x, {}, "m"},            {"y", y, {}, "m"},         {"z", z, {}, "m"},
-                {"mode", mode, {}, "1"},      {"kind", kind, {}, "1"},   {"tension_share", ts, {}, "1"},
-                {"shear_share", ss, {}, "1"}};
+  g.datasets = {{"time", t, {}, "s"}};
+  if (rs) g.datasets.push_back({"delta", delta, {}, "m"});
+  for (GroupData::Dataset d : std::vector<GroupData::Dataset>{
+           {"beam", beam, {}, "1"},          {"x", x, {}, "m"},       {"y", y, {}, "m"},
+           {"z", z, {}, "m"},                {"mode", mode, {}, "1"}, {"kind", kind, {}, "1"},
+           {"tension_share", ts, {}, "1"},   {"shear_share", ss, {}, "1"}})
+    g.datasets.push_back(std::move(d));
+  return g;
+}
+
+/// The beam list (result_layout.hpp /beams): nodes, length, section, initial face centroid, floe index.
+GroupData beam_group(const bonds::BeamSet& beams, const ParticleState& s, const std::vector<scene::FloeInfo>& floes) {
+  GroupData g;
+  g.path = layout::kBeams;
+  const std::size_t n = beams.size();
+  std::vector<double> i(n), j(n), L0(n), b(n), h(n), x0(3 * n), floe(n, 0.0);
+  for (std::size_t k = 0; k < n; ++k) {
+    const bonds::Beam& bm = beams.beam(k);
+    i[k] = bm.i;
+    j[k] = bm.j;
+    L0[k] = bm.L0;
+    b[k] = bm.sec.b;
+    h[k] = bm.sec.h;
+    const Vec3 c = s.pose(bm.i).to_world(bm.face_body);
+    for (int d = 0; d < 3; ++d) x0[3 * k + d] = c[d];
+  }
+  for (std::size_t f = 0; f < floes.size(); ++f)
+    for (std::size_t k = floes[f].first_beam; k < floes[f].first_beam + floes[f].n_beams && k < n; ++k)
+      floe[k] = static_cast<double>(f);
+  g.attrs = {{"count", static_cast<double>(n)}};
+  g.datasets = {{"i", i, {}, "1"}, {"j", j, {}, "1"},  {"L0", L0, {}, "m"},      {"b", b, {}, "m"},
+                {"h", h, {}, "m"}, {"x0", x0, {n, 3}, "m"}, {"floe", floe, {}, "1"}};
   return g;
 }
 
@@ -184,11 +223,12 @@ RunReport run_case(const RunOptions& opt) {
   scene::BuiltScene built = scene::build_scene(spec);
   if (opt.add_terms) opt.add_terms(built.system);
   const scene::RidgingScene* rs = built.ridging ? &*built.ridging : nullptr;
+  const scene::Interactions ix = built.interactions;  // pointers into the terms: stable when the System moves
   std::optional<scene::RidgeProbe> probe;
   if (rs) {
     probe.emplace(*rs, spec.ridging->profile_bin, spec.ridging->profile_bin);
-    rs->coupling->set_exposed_faces(&built.system.exposed_faces);  // so that a restore fills the drag mask
   }
+  if (ix.coupling) ix.coupling->set_exposed_faces(&built.system.exposed_faces);  // so a restore fills the drag mask
   const std::vector<std::int32_t> shape_of_body = built.system.state.shape;
   const std::vector<geometry::ConvexPolyhedron> shapes = built.system.shapes->body;
   std::optional<integrate::Simulation> simopt;
@@ -212,7 +252,7 @@ RunReport run_case(const RunOptions& opt) {
     simopt.emplace(std::move(built.system), scene::simulation_params(spec));
   }
   integrate::Simulation& sim = *simopt;
-  if (rs) rs->coupling->set_exposed_faces(&sim.system().exposed_faces);
+  if (ix.coupling) ix.coupling->set_exposed_faces(&sim.system().exposed_faces);
   const double dt = sim.dt();
   const double duration = spec.run.duration;
   report.dt = dt;
@@ -224,16 +264,19 @@ RunReport run_case(const RunOptions& opt) {
     writer = ResultWriter::reopen(out, shapes, shape_of_body, cp->series, cp->snapshot_times, spec.output.vertices,
                                   spec.output.xdmf, token);
   else
-    writer = std::make_unique<ResultWriter>(out, shapes, shape_of_body, series_columns(rs != nullptr), spec.output.vertices,
-                                            spec.output.xdmf, token);
+    writer = std::make_unique<ResultWriter>(out, shapes, shape_of_body, series_columns(rs != nullptr, ix),
+                                            spec.output.vertices, spec.output.xdmf, token);
+  if (ix.beams && !cp) writer->write_group(beam_group(*ix.beams, sim.system().state, built.floes));
 
   std::int64_t next_series = cp ? cp->next_series : 0;
   std::int64_t next_snapshot = cp ? cp->next_snapshot : 0;
   const double series_interval = spec.output.series_interval;
   const double snapshot_interval = spec.output.snapshot_interval;
   std::vector<Vec3> v_sync, w_sync;
+  std::vector<std::uint8_t> beam_state;
+  std::vector<double> beam_damage;
 
-  auto take_series = [&]() { writer->append_series(series_row(sim, rs, probe ? &*probe : nullptr)); };
+  auto take_series = [&]() { writer->append_series(series_row(sim, rs, probe ? &*probe : nullptr, ix)); };
   // Ridge profiles at the requested pushed distances: taken at the first step with delta >= the request and
   // written at once; on resume the next request follows from the current delta.
   std::size_t next_profile = 0;
@@ -259,6 +302,16 @@ RunReport run_case(const RunOptions& opt) {
       w_sync[i] = sim.angular_velocity(i);
     }
     SnapshotView view{sim.time(), sim.step_index(), &s.x, &s.q, &v_sync, &w_sync, &sim.system().shapes->world};
+    if (ix.beams) {
+      beam_state.resize(ix.beams->size());
+      beam_damage.resize(ix.beams->size());
+      for (std::size_t b = 0; b < ix.beams->size(); ++b) {
+        beam_state[b] = static_cast<std::uint8_t>(ix.beams->state(b));
+        beam_damage[b] = ix.beams->beam(b).D;
+      }
+      view.beam_state = &beam_state;
+      view.beam_damage = &beam_damage;
+    }
     writer->write_snapshot(view);
   };
   auto sample = [&]() {
@@ -417,8 +470,12 @@ RunReport run_case(const RunOptions& opt) {
                   {"cell_size", rs->params.cell_size},
                   {"particles", static_cast<double>(sim.system().state.size())},
                   {"beams", static_cast<double>(rs->n_beams)}};
-    writer->write_group(failure_group(*rs));
+  } else if (!built.floes.empty()) {
+    meta.extra = {{"particles", static_cast<double>(sim.system().state.size())},
+                  {"floes", static_cast<double>(built.floes.size())},
+                  {"beams", static_cast<double>(ix.beams ? ix.beams->size() : 0)}};
   }
+  if (ix.beams) writer->write_group(failure_group(*ix.beams, rs));
   report.wall_time_s = wall();
   writer->finish(meta, report.wall_time_s, sim.step_index(), dt);
   std::error_code ec;

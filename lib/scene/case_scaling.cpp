@@ -38,6 +38,9 @@ const std::vector<KeywordRule>& keyword_rules() {
       {"contact.a_ref", "auto", false,
        "mean shared-face area of the tessellation: geometry-derived, it scales exactly as lambda^2 with the case"},
       {"ridging.rigid_thickness_max", "none", false, "no cap on the rigid floe thickness"},
+      {"floe.cell_size", "auto", true, "cell_size = 1.5 thickness [P Table 2]"},
+      {"floe.tau_f", "auto", true, "tau_f = sigma_f [P Table 2]"},
+      {"floe.G_f", "auto", true, "G_f = sigma_f^2 cell_size / E (model.md 3.5 option B)"},
   };
   return rules;
 }
@@ -50,9 +53,9 @@ const KeywordRule* rule_for(const std::string& path, const std::string& word) {
   return nullptr;
 }
 
-bool is_word(const CaseValues& v, const char* sec, const char* key, const char* word) {
-  if (!v.has(sec, key)) return false;
-  const auto* s = std::get_if<std::string>(&v.at(sec, key));
+bool is_word(const CaseValues& v, const char* sec, const char* key, const char* word, std::size_t index = 0) {
+  if (!v.has(sec, key, index)) return false;
+  const auto* s = std::get_if<std::string>(&v.at(sec, key, index));
   return s && *s == word;
 }
 
@@ -60,6 +63,28 @@ bool is_word(const CaseValues& v, const char* sec, const char* key, const char* 
 
 std::vector<std::string> resolve_derived_defaults(CaseValues& values) {
   std::vector<std::string> notes;
+  // [[floe]] tables: the same expressions as case_spec.cpp (floe_cell_size, read_material) and
+  // scene_builder.cpp (k_V of floe[0]), table by table.
+  const Schema& schema = case_schema();
+  for (std::size_t i = 0; i < values.count("floe"); ++i) {
+    auto set = [&](const char* key, double x) {
+      values.sections["floe"][i][key] = x;
+      notes.push_back(schema.display_path("floe", i, key) + " = \"auto\" resolved BEFORE scaling to " +
+                      format_number(x) + " at the source scale (" +
+                      rule_for(std::string("floe.") + key, "auto")->reason + "), then scaled like any value");
+    };
+    const double cell = floe_cell_size(values, i);
+    const double E = values.number("floe", "E", i);
+    const double sigma_f = values.number("floe", "sigma_f", i);
+    if (is_word(values, "floe", "cell_size", "auto", i)) set("cell_size", cell);
+    if (is_word(values, "floe", "tau_f", "auto", i)) set("tau_f", sigma_f);
+    if (is_word(values, "floe", "G_f", "auto", i)) set("G_f", sigma_f * sigma_f * cell / E);
+    if (i == 0 && values.count("contact") && is_word(values, "contact", "stiffness", "auto")) {
+      values.sections["contact"][0]["stiffness"] = E / cell;
+      notes.push_back("contact.stiffness = \"auto\" resolved BEFORE scaling to " + format_number(E / cell) +
+                      " at the source scale (k_V = E / cell_size of floe[0], model.md 4.3), then scaled like any value");
+    }
+  }
   if (!values.count("ridging") || !values.count("ice")) return notes;
   // Same operations, in the same order, as case_spec.cpp (tau_f, G_f) and ridging_setup.cpp (k_V), so the
   // numbers written are the bits those would compute.

@@ -332,8 +332,9 @@ void Schema::resolve(CaseValues& values) const {
     auto& tables = values.sections[sec.name];
     if (!sec.array) {
       if (tables.empty()) {
-        const bool implied = !sec.implied_by.empty() && values.sections.count(sec.implied_by) &&
-                             !values.sections[sec.implied_by].empty();
+        bool implied = false;
+        for (const auto& other : sec.implied_by)
+          implied = implied || (values.sections.count(other) && !values.sections[other].empty());
         if (sec.optional && !implied) {
           values.sections.erase(sec.name);
           continue;
@@ -467,6 +468,42 @@ KeyDef vec3(std::string sec, std::string name, std::vector<double> def, std::str
   return k;
 }
 
+/// The ice material keys, shared by [ice] (ridging) and every [[floe]] table.
+void add_material_keys(std::vector<KeyDef>& k, const std::string& sec) {
+    constexpr Dim kStress{1, -1, -2};
+    constexpr Dim kFractureEnergy{1, 0, -2};
+    KeyDef rho = number(sec, "density", 930.0, "kg m^-3", kDensity, "ice density ρ_i [P Table 2]");
+    k.push_back(positive(rho));
+    KeyDef E = number(sec, "E", Value{}, "Pa", kStress, "Young's modulus [P Table 1]");
+    k.push_back(positive(E));
+    KeyDef nu = number(sec, "nu", 0.3, "", kNone, "Poisson's ratio [P Table 2]");
+    nu.min = -1.0;
+    nu.min_exclusive = true;
+    nu.max = 0.5;
+    nu.max_exclusive = true;
+    k.push_back(nu);
+    KeyDef sf = number(sec, "sigma_f", Value{}, "Pa", kStress, "tensile strength of the beams [P Table 1]");
+    k.push_back(positive(sf));
+    KeyDef tf = number(sec, "tau_f", std::string("auto"), "Pa", kStress, "shear strength; \"auto\" = sigma_f [P Table 2]");
+    tf.type = ValueType::number_or_keyword;
+    tf.allowed = {"auto"};
+    k.push_back(positive(tf));
+    KeyDef gf = number(sec, "G_f", std::string("auto"), "J m^-2", kFractureEnergy,
+                       "fracture energy (total dissipated per unit beam section area); \"auto\" = sigma_f² d̄ / E "
+                       "(model.md §3.5 option B: w_c = u_0 at the mean beam length d̄), which scales as λ²");
+    gf.type = ValueType::number_or_keyword;
+    gf.allowed = {"auto"};
+    k.push_back(positive(gf));
+    KeyDef z = number(sec, "damping_ratio", 0.75, "", kNone, "beam damping ratio ζ of the two-particle axial mode [P Table 2]");
+    k.push_back(nonneg(z));
+    k.push_back(unscaled(typed(ValueType::string, sec, "damping", std::string("stiffness_proportional"),
+                               "beam damping model (registry key in bonds/)")));
+    k.push_back(unscaled(typed(ValueType::string, sec, "criterion", std::string("schreyer_parabola"),
+                               "beam failure criterion (registry key in bonds/)")));
+    k.push_back(unscaled(typed(ValueType::string, sec, "softening", std::string("linear_cohesive"),
+                               "cohesive softening law (registry key in bonds/)")));
+  }
+
 Schema make_schema() {
   std::vector<SectionDef> sections = {
       {"case", false, 0, "What the case is: labels copied into the result's /meta."},
@@ -486,9 +523,18 @@ Schema make_schema() {
        true},
       {"ice", false, 0, "Material of the deformable ice: density, elasticity, strength, fracture energy, beam models "
                         "(bonds/, model.md §2–3).", true},
+      {"floe", true, 0,
+       "One deformable ice floe per table (scene/floe_builder.hpp, model.md §1.2, §2): the rectangle x ∈ [0, "
+       "length], y ∈ [0, width] of the floe's own frame, cut into CVT Voronoi prisms of the given thickness and "
+       "joined across every shared face by a co-rotational Timoshenko beam of the floe's ice material. The frame's "
+       "origin is the rear-left corner AT THE WATERLINE of a floe floating at rest (bottom at −ρ_i/ρ_w·thickness; at "
+       "the bottom when water.enabled = false), placed at `position` and turned by the axis-angle orientation about "
+       "it. All floes share one beam set, so their beam models (damping, criterion, softening, damping_ratio) must "
+       "agree. Floes and [[body]] bodies touch through [contact]."},
       {"contact", false, 0, "Polyhedral contact (contact/, model.md §4): force law, stiffness, damping, plastic "
-                            "limit, friction. Used with [ridging] (present with its defaults when omitted).", true,
-       "ridging"},
+                            "limit, friction. Used with [ridging] or [[floe]] (present with its defaults when "
+                            "omitted), or with [[body]] bodies alone when given.", true,
+       {"ridging", "floe"}},
   };
 
   std::vector<KeyDef> k;
@@ -595,6 +641,56 @@ Schema make_schema() {
     k.push_back(unscaled(motion));
   }
 
+  // [[floe]]
+  {
+    auto len = [&](const char* name, const char* doc) {
+      KeyDef d = number("floe", name, Value{}, "m", kLength, doc);
+      d.required = true;
+      k.push_back(positive(d));
+    };
+    k.push_back(unscaled(typed(ValueType::string, "floe", "name", std::string(""), "label used in messages")));
+    len("length", "extent along the floe's own x (the uneven edge, if any, is at x = length) [m]");
+    len("width", "extent along the floe's own y");
+    len("thickness", "ice thickness h (the prisms' height)");
+    KeyDef cs = number("floe", "cell_size", std::string("auto"), "m", kLength,
+                       "mean neighbour distance d̄ of the Voronoi cells; \"auto\" = 1.5 × thickness [P Table 2]");
+    cs.type = ValueType::number_or_keyword;
+    cs.allowed = {"auto"};
+    k.push_back(positive(cs));
+    KeyDef seed = typed(ValueType::integer, "floe", "seed", std::int64_t{-1},
+                        "seed of the tessellation and the uneven edge; -1 = run.seed + the table's index");
+    seed.min = -1.0;
+    k.push_back(unscaled(seed));
+    KeyDef fa = number("floe", "front_amplitude_ratio", 0.0, "", kNone,
+                       "max deviation of the uneven edge at x = length / cell size (0 = straight)");
+    k.push_back(nonneg(fa));
+    KeyDef fc = number("floe", "front_correlation_ratio", 3.0, "", kNone,
+                       "spacing of the uneven edge's random nodes / cell size");
+    k.push_back(positive(fc));
+    KeyDef lt = number("floe", "lloyd_tol", 1e-3, "", kNone, "Lloyd stops when the RMS generator move < this × cell size");
+    k.push_back(positive(lt));
+    KeyDef li = typed(ValueType::integer, "floe", "lloyd_max_iter", std::int64_t{200}, "cap on Lloyd iterations");
+    k.push_back(unscaled(positive(li)));
+    KeyDef lr = number("floe", "lloyd_relaxation", 1.8, "", kNone, "over-relaxation ω of the Lloyd moves (1 = plain Lloyd)");
+    lr.min = 1.0;
+    lr.max = 2.0;
+    lr.max_exclusive = true;
+    k.push_back(lr);
+    k.push_back(vec3("floe", "position", {0.0, 0.0, 0.0}, "m", kLength,
+                     "world position of the floe frame's origin (rear-left corner at the waterline, see the section)"));
+    k.push_back(vec3("floe", "orientation_axis", {0.0, 0.0, 1.0}, "", kNone,
+                     "axis-angle orientation of the floe frame about its origin: rotation axis (non-zero)"));
+    k.push_back(number("floe", "orientation_angle", 0.0, "deg", kNone, "axis-angle orientation: angle, degrees"));
+    k.push_back(vec3("floe", "velocity", {0.0, 0.0, 0.0}, "m s^-1", kVelocity,
+                     "initial velocity of every cell; for motion = \"kinematic\" the prescribed constant velocity"));
+    KeyDef motion = typed(ValueType::string, "floe", "motion", std::string("free"),
+                          "every cell: \"free\" = integrated; \"fixed\" = never moves; \"kinematic\" = moves with "
+                          "`velocity` (a fixed or kinematic floe still carries its beams' forces as reactions)");
+    motion.allowed = {"free", "fixed", "kinematic"};
+    k.push_back(unscaled(motion));
+    add_material_keys(k, "floe");
+  }
+
   // [output]
   {
     KeyDef si = number("output", "series_interval", 0.01, "s", kTime,
@@ -681,40 +777,7 @@ Schema make_schema() {
   }
 
   // [ice]
-  {
-    constexpr Dim kStress{1, -1, -2};
-    constexpr Dim kFractureEnergy{1, 0, -2};
-    KeyDef rho = number("ice", "density", 930.0, "kg m^-3", kDensity, "ice density ρ_i [P Table 2]");
-    k.push_back(positive(rho));
-    KeyDef E = number("ice", "E", Value{}, "Pa", kStress, "Young's modulus [P Table 1]");
-    k.push_back(positive(E));
-    KeyDef nu = number("ice", "nu", 0.3, "", kNone, "Poisson's ratio [P Table 2]");
-    nu.min = -1.0;
-    nu.min_exclusive = true;
-    nu.max = 0.5;
-    nu.max_exclusive = true;
-    k.push_back(nu);
-    KeyDef sf = number("ice", "sigma_f", Value{}, "Pa", kStress, "tensile strength of the beams [P Table 1]");
-    k.push_back(positive(sf));
-    KeyDef tf = number("ice", "tau_f", std::string("auto"), "Pa", kStress, "shear strength; \"auto\" = sigma_f [P Table 2]");
-    tf.type = ValueType::number_or_keyword;
-    tf.allowed = {"auto"};
-    k.push_back(positive(tf));
-    KeyDef gf = number("ice", "G_f", std::string("auto"), "J m^-2", kFractureEnergy,
-                       "fracture energy (total dissipated per unit beam section area); \"auto\" = sigma_f² d̄ / E "
-                       "(model.md §3.5 option B: w_c = u_0 at the mean beam length d̄), which scales as λ²");
-    gf.type = ValueType::number_or_keyword;
-    gf.allowed = {"auto"};
-    k.push_back(positive(gf));
-    KeyDef z = number("ice", "damping_ratio", 0.75, "", kNone, "beam damping ratio ζ of the two-particle axial mode [P Table 2]");
-    k.push_back(nonneg(z));
-    k.push_back(unscaled(typed(ValueType::string, "ice", "damping", std::string("stiffness_proportional"),
-                               "beam damping model (registry key in bonds/)")));
-    k.push_back(unscaled(typed(ValueType::string, "ice", "criterion", std::string("schreyer_parabola"),
-                               "beam failure criterion (registry key in bonds/)")));
-    k.push_back(unscaled(typed(ValueType::string, "ice", "softening", std::string("linear_cohesive"),
-                               "cohesive softening law (registry key in bonds/)")));
-  }
+  add_material_keys(k, "ice");
 
   // [contact]
   {

@@ -82,7 +82,8 @@ struct SectionDef {
   int min_count = 0;   ///< minimum number of tables (arrays only)
   std::string doc;
   bool optional = false;  ///< plain section that may be absent altogether (then no defaults are filled in)
-  std::string implied_by; ///< optional section created with its defaults whenever this other section is present
+  std::vector<std::string> implied_by; ///< optional section created with its defaults whenever one of these
+                                       ///< other sections is present (non-empty)
 };
 
 /// One table of values: key name -> value.

@@ -1,6 +1,7 @@
 // ridgedem/scene/case_spec.cpp — resolved CaseValues -> typed CaseSpec, with the cross-key checks.
 #include "scene/case_spec.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -24,7 +25,50 @@ Motion motion_of(const std::string& s) {
   return Motion::free;
 }
 
+/// The ice material of section `sec`[index] ([ice] or a [[floe]] table). `cell_size` enters G_f = "auto".
+void read_material(const CaseValues& v, const char* sec, std::size_t index, double cell_size, double& density,
+                   bonds::BeamMaterial& m, bonds::BeamSetOptions& o) {
+  density = v.number(sec, "density", index);
+  m.E = v.number(sec, "E", index);
+  m.nu = v.number(sec, "nu", index);
+  m.sigma_f = v.number(sec, "sigma_f", index);
+  const Value& tf = v.at(sec, "tau_f", index);
+  m.tau_f = std::holds_alternative<double>(tf) ? std::get<double>(tf) : m.sigma_f;
+  const Value& gf = v.at(sec, "G_f", index);
+  // "auto": model.md §3.5 option B (w_c = u_0 at the mean beam length d̄); bonds/ takes G_f as the total
+  // dissipated energy per unit area, sigma_f^2 d̄/(2E) + sigma_f u_0/2 = sigma_f^2 d̄ / E.
+  m.G_f = std::holds_alternative<double>(gf) ? std::get<double>(gf) : m.sigma_f * m.sigma_f * cell_size / m.E;
+  o.damping = v.string(sec, "damping", index);
+  o.damping_params = {{"zeta", v.number(sec, "damping_ratio", index)}};
+  o.criterion = v.string(sec, "criterion", index);
+  o.softening = v.string(sec, "softening", index);
+}
+
+/// [contact] -> ContactParams (0 = "auto" for stiffness and a_ref; skin left to the caller).
+contact::ContactParams read_contact(const CaseValues& v) {
+  auto num_or_auto = [&](const char* key) {
+    const Value& x = v.at("contact", key);
+    return std::holds_alternative<double>(x) ? std::get<double>(x) : 0.0;
+  };
+  contact::ContactParams p;
+  p.law = v.string("contact", "law");
+  p.k_v = num_or_auto("stiffness");
+  p.a_ref = num_or_auto("a_ref");
+  p.damping_ratio = v.number("contact", "damping_ratio");
+  p.plastic_limit = v.number("contact", "plastic_limit");
+  p.friction = v.number("contact", "friction");
+  p.tangential_ratio = v.number("contact", "tangential_ratio");
+  p.torque = v.string("contact", "torque");
+  return p;
+}
+
 }  // namespace
+
+double floe_cell_size(const CaseValues& v, std::size_t index) {
+  const Value& cs = v.at("floe", "cell_size", index);
+  // "auto" = 1.5 h, the paper's lab-scale particle size [P Table 2].
+  return std::holds_alternative<double>(cs) ? std::get<double>(cs) : 1.5 * v.number("floe", "thickness", index);
+}
 
 CaseSpec case_spec_from_values(CaseValues values, std::string base_dir, std::string source) {
   const Schema& schema = case_schema();
@@ -118,51 +162,100 @@ CaseSpec case_spec_from_values(CaseValues values, std::string base_dir, std::str
     p.rigid_slope_deg = v.number("ridging", "rigid_slope");
     p.initial_gap = v.number("ridging", "initial_gap_ratio") * p.cell_size;
     p.side_floes = v.string("ridging", "lateral") == "side_floes";
-    p.side_gap = v.number("ridging", "side_gap");
-    p.side_width = v.number("ridging", "side_width_ratio") * p.cell_size;
+    if (p.side_floes) {  // side_gap and side_width_ratio apply only then (schema `when`)
+      p.side_gap = v.number("ridging", "side_gap");
+      p.side_width = v.number("ridging", "side_width_ratio") * p.cell_size;
+    }
     p.water_density = c.water.density;
     p.water_level = c.water.level;
     if (!c.water.enabled) throw InputError("water.enabled", "false", "a [ridging] case needs water");
     rc.profile_delta = v.vector("ridging", "profile_delta");
     rc.profile_bin = v.number("ridging", "profile_bin_ratio") * p.cell_size;
 
-    p.ice_density = v.number("ice", "density");
-    p.material.E = v.number("ice", "E");
-    p.material.nu = v.number("ice", "nu");
-    p.material.sigma_f = v.number("ice", "sigma_f");
-    const Value& tf = v.at("ice", "tau_f");
-    p.material.tau_f = std::holds_alternative<double>(tf) ? std::get<double>(tf) : p.material.sigma_f;
-    const Value& gf = v.at("ice", "G_f");
-    // "auto": model.md §3.5 option B (w_c = u_0 at the mean beam length d̄); bonds/ takes G_f as the total
-    // dissipated energy per unit area, sigma_f^2 d̄/(2E) + sigma_f u_0/2 = sigma_f^2 d̄ / E.
-    p.material.G_f = std::holds_alternative<double>(gf)
-                         ? std::get<double>(gf)
-                         : p.material.sigma_f * p.material.sigma_f * p.cell_size / p.material.E;
-    p.beam_options.damping = v.string("ice", "damping");
-    p.beam_options.damping_params = {{"zeta", v.number("ice", "damping_ratio")}};
-    p.beam_options.criterion = v.string("ice", "criterion");
-    p.beam_options.softening = v.string("ice", "softening");
-
-    auto num_or_auto = [&](const char* key) {  // 0 = "auto": derived in build_ridging
-      const Value& x = v.at("contact", key);
-      return std::holds_alternative<double>(x) ? std::get<double>(x) : 0.0;
-    };
-    p.contact.law = v.string("contact", "law");
-    p.contact.k_v = num_or_auto("stiffness");
-    p.contact.a_ref = num_or_auto("a_ref");
-    p.contact.damping_ratio = v.number("contact", "damping_ratio");
-    p.contact.plastic_limit = v.number("contact", "plastic_limit");
-    p.contact.friction = v.number("contact", "friction");
-    p.contact.tangential_ratio = v.number("contact", "tangential_ratio");
-    p.contact.torque = v.string("contact", "torque");
+    read_material(v, "ice", 0, p.cell_size, p.ice_density, p.material, p.beam_options);
+    p.contact = read_contact(v);
     p.contact.skin = v.number("contact", "skin_ratio") * p.cell_size;
     c.ridging = std::move(rc);
     if (v.count("body"))
       throw InputError("body", "[[body]]", "a [ridging] case builds its own bodies; remove the [[body]] tables");
+    if (v.count("floe"))
+      throw InputError("floe", "[[floe]]", "a [ridging] case builds its own floe; remove the [[floe]] tables");
   } else {
-    if (v.count("ice")) throw InputError("ice", "[ice]", "only used with [ridging]");
-    if (v.count("contact")) throw InputError("contact", "[contact]", "only used with [ridging]");
-    if (!v.count("body")) throw InputError("body", "(none)", "a case needs at least one [[body]] table or a [ridging] section");
+    if (v.count("ice")) throw InputError("ice", "[ice]", "only used with [ridging] (a [[floe]] table carries its own material)");
+    if (!v.count("body") && !v.count("floe"))
+      throw InputError("body", "(none)", "a case needs at least one [[body]] or [[floe]] table, or a [ridging] section");
+    const double draft_ratio = c.water.enabled ? 1.0 / c.water.density : 0.0;  // × ρ_i below
+    for (std::size_t i = 0; i < v.count("floe"); ++i) {
+      FloeCase fc;
+      fc.name = v.string("floe", "name", i);
+      if (fc.name.empty()) fc.name = schema.display_path("floe", i, "");
+      FloeSpec& f = fc.floe;
+      const double h = v.number("floe", "thickness", i);
+      const double cell = floe_cell_size(v, i);
+      read_material(v, "floe", i, cell, f.density, f.material, fc.beam_options);
+      if (c.water.enabled && !(f.density < c.water.density))
+        throw InputError(schema.display_path("floe", i, "density"), format_number(f.density),
+                         "must be below water.density (" + format_number(c.water.density) + ") for the floe to float");
+      auto& t = f.tessellation;
+      t.length = v.number("floe", "length", i);
+      t.width = v.number("floe", "width", i);
+      t.z_bottom = -draft_ratio * f.density * h;
+      t.z_top = t.z_bottom + h;
+      t.mean_size = cell;
+      const std::int64_t seed = v.integer("floe", "seed", i);
+      t.seed = seed >= 0 ? static_cast<std::uint64_t>(seed) : c.run.seed + i;
+      t.lloyd_tol = v.number("floe", "lloyd_tol", i);
+      t.lloyd_max_iter = static_cast<int>(v.integer("floe", "lloyd_max_iter", i));
+      t.lloyd_relaxation = v.number("floe", "lloyd_relaxation", i);
+      const double amp = v.number("floe", "front_amplitude_ratio", i) * cell;
+      if (amp > 0.0) {
+        // Same construction as the ridging floe (scene/ridging_setup.cpp).
+        t.uneven_front = true;
+        t.front_amplitude = amp;
+        t.front_correlation = v.number("floe", "front_correlation_ratio", i) * cell;
+        t.front_margin = std::max(2.0, amp / cell + 1.5);
+      }
+      f.offset = to_vec3(v.vector("floe", "position", i));
+      const Vec3 axis = unit_or_throw(to_vec3(v.vector("floe", "orientation_axis", i)),
+                                      schema.display_path("floe", i, "orientation_axis"));
+      const double angle = v.number("floe", "orientation_angle", i) * std::numbers::pi / 180.0;
+      f.orientation = Quat(Eigen::AngleAxisd(angle, axis));
+      f.velocity = to_vec3(v.vector("floe", "velocity", i));
+      f.motion = motion_of(v.string("floe", "motion", i));
+      if (f.motion == Motion::fixed && f.velocity != Vec3::Zero())
+        throw InputError(schema.display_path("floe", i, "velocity"), format_value(v.at("floe", "velocity", i)),
+                         "a floe with motion = \"fixed\" cannot move; use motion = \"kinematic\"");
+      if (i > 0) {
+        const auto& o0 = c.floes.front().beam_options;
+        const auto& o = fc.beam_options;
+        auto differs = [&](const char* key, const std::string& a, const std::string& b) {
+          if (a != b)
+            throw InputError(schema.display_path("floe", i, key), "\"" + b + "\"",
+                             "differs from floe[0] (\"" + a + "\"): all floes share one beam set and its models");
+        };
+        differs("damping", o0.damping, o.damping);
+        differs("criterion", o0.criterion, o.criterion);
+        differs("softening", o0.softening, o.softening);
+        if (o0.damping_params.at("zeta") != o.damping_params.at("zeta"))
+          throw InputError(schema.display_path("floe", i, "damping_ratio"), format_number(o.damping_params.at("zeta")),
+                           "differs from floe[0] (" + format_number(o0.damping_params.at("zeta")) +
+                               "): all floes share one beam set and its damping ratio");
+      }
+      c.floes.push_back(std::move(fc));
+    }
+    if (v.count("contact")) {
+      ContactCase cc;
+      cc.params = read_contact(v);
+      cc.skin_ratio = v.number("contact", "skin_ratio");
+      if (c.floes.empty()) {
+        if (!(cc.params.k_v > 0.0))
+          throw InputError("contact.stiffness", "\"auto\"", "\"auto\" = E / d̄ needs a [[floe]]; give k_V in N/m^3");
+        if (cc.params.law == "volume_potential" && !(cc.params.a_ref > 0.0))
+          throw InputError("contact.a_ref", "\"auto\"",
+                           "\"auto\" = the mean shared-face area of the floes needs a [[floe]]; give A_ref in m^2");
+      }
+      c.contact = std::move(cc);
+    }
   }
 
   c.output.series_interval = v.number("output", "series_interval");

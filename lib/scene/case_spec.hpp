@@ -77,6 +77,21 @@ struct RidgingCase {
   double profile_bin = 0.0;          ///< [m]
 };
 
+/// One [[floe]] table, resolved ("auto" values computed; the tessellation in the floe's own frame).
+struct FloeCase {
+  std::string name;                  ///< label ("floe[i]" if the case gave none)
+  FloeSpec floe;                     ///< tessellation, pose, density, material, motion, velocity
+  bonds::BeamSetOptions beam_options;///< damping model + ratio, criterion, softening (equal across floes)
+};
+
+/// [contact] for a case without [ridging] ([[floe]] and/or [[body]]). Zero k_v / a_ref = "auto" (derived from
+/// the floes at build time); the Verlet skin is skin_ratio × the reference length (floe[0]'s cell size, or the
+/// smallest body's largest AABB extent).
+struct ContactCase {
+  contact::ContactParams params;
+  double skin_ratio = 0.1;
+};
+
 struct CaseSpec {
   CaseInfo info;
   RunSpec run;
@@ -84,12 +99,17 @@ struct CaseSpec {
   GravitySpec gravity;
   std::vector<BodySpec> bodies;
   std::optional<RidgingCase> ridging;
+  std::vector<FloeCase> floes;
+  std::optional<ContactCase> contact;  ///< set when [contact] applies outside [ridging] (floes, or given)
   OutputSpec output;
 
   CaseValues values;       ///< every resolved value (defaults included)
   std::string base_dir;    ///< folder of the case file (relative paths inside the case refer to it)
   std::string source;      ///< case file path or "<string>"
 };
+
+/// Cell size d̄ of [[floe]] table `index` of resolved values: the number, or "auto" = 1.5 × thickness [m].
+double floe_cell_size(const CaseValues& values, std::size_t index);
 
 /// Converts resolved values (Schema::resolve already applied) into the typed spec and applies the cross-key
 /// checks that the schema cannot express (non-zero axes and directions, xdmf needs vertices). Throws InputError.

@@ -12,7 +12,7 @@ BuiltFloe add_floe(const FloeSpec& spec, integrate::System& sys) {
   BuiltFloe out;
   out.tessellation = geometry::tessellate_floe(spec.tessellation);
   const auto& tess = out.tessellation;
-  const Pose shift{spec.offset, Quat::Identity()};
+  const Pose shift{spec.offset, spec.orientation.normalized()};  // world = offset + R · own
   out.particles.reserve(tess.cells.size());
   const std::size_t first = sys.state.size();
   for (const auto& cell : tess.cells) {
@@ -31,9 +31,10 @@ BuiltFloe add_floe(const FloeSpec& spec, integrate::System& sys) {
     bf.j = static_cast<std::int32_t>(first + f.j);
     bf.b = f.width;
     bf.area = f.area;
-    bf.centroid = f.centroid + spec.offset;
-    bf.normal = f.normal;
-    out.beams.push_back(bonds::make_beam(bf, sys.state, spec.material));
+    bf.centroid = shift.q * f.centroid + spec.offset;
+    bf.normal = shift.q * f.normal;
+    // The section's height direction is the floe's own z (world z for an unrotated floe).
+    out.beams.push_back(bonds::make_beam(bf, sys.state, spec.material, shift.q * Vec3::UnitZ()));
     // Lateral face k of a ConvexPolyhedron::prism is face 2 + k (0 bottom, 1 top); principal_form keeps topology.
     BeamFaces bfa{bf.i, -1, bf.j, -1};
     const auto& ci = tess.cells[f.i];

@@ -19,6 +19,7 @@ namespace ridgedem::scene {
 struct FloeSpec {
   geometry::FloeTessellationParams tessellation;  ///< in the floe's own frame (x ∈ [0, L_f], y ∈ [0, W])
   Vec3 offset = Vec3::Zero();    ///< translation of the floe's frame into the world [m]
+  Quat orientation = Quat::Identity();  ///< rotation of the floe's frame about its origin, applied before `offset`
   double density = 0.0;          ///< rho_i [kg m^-3]
   bonds::BeamMaterial material;  ///< E, nu, sigma_f, tau_f, G_f
   Motion motion = Motion::free;  ///< all cells (a driver may change a strip to kinematic afterwards)

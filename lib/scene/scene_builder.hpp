@@ -8,6 +8,10 @@
 // Velocities: free bodies start with v^0 = velocity, omega^0 = angular_velocity (whole-step values, the
 // Simulation shifts them to the half step); kinematic bodies keep them as their prescribed motion; fixed bodies
 // must have zero velocities.
+// Each [[floe]] becomes a tessellated, bonded floe (scene/floe_builder.hpp) after the bodies: its own frame is
+// placed by world = position + R(axis, angle) · p_own, with p_own.z measured from the waterline of the floe at
+// rest (case_spec.cpp). All floes share one BeamSet; contact covers every particle (bodies and cells) with the
+// [contact] parameters, "auto" k_V = E/d̄ of floe[0] and "auto" A_ref = the mean shared-face area of all floes.
 #pragma once
 #include <string>
 #include <vector>
@@ -29,9 +33,28 @@ struct BodyInfo {
   double bottom = 0.0, top = 0.0;  ///< z range of the posed shape [m]
 };
 
+/// Per-floe facts of a [[floe]] case.
+struct FloeInfo {
+  std::string name;
+  std::vector<std::int32_t> particles;      ///< particle ids of its cells
+  std::size_t first_beam = 0, n_beams = 0;  ///< its beams in the shared BeamSet
+  geometry::FloeTessellationStats tessellation;
+};
+
+/// Handles into the interaction terms of `system` (null when the case has none). A [ridging] case sets them to
+/// its own terms; a [[floe]] case adds beams → coupling → contact (in that order, like ridging) after the
+/// bodies' terms; a [[body]]-only case with [contact] adds only the contact term.
+struct Interactions {
+  bonds::BeamSet* beams = nullptr;
+  BondContactCoupling* coupling = nullptr;
+  contact::ContactModel* contact = nullptr;
+};
+
 struct BuiltScene {
   integrate::System system;
   std::vector<BodyInfo> bodies;
+  std::vector<FloeInfo> floes;
+  Interactions interactions;
   /// Set for a [ridging] case: handles into `system` (its force terms stay where they are when the System is
   /// moved into a Simulation; call ridging->coupling->set_exposed_faces(&sim.system().exposed_faces) then).
   std::optional<RidgingScene> ridging;

@@ -178,6 +178,9 @@ TEST_CASE("the resolved case text is complete and reads back bit for bit", "[io]
     // optional sections ([ridging], [ice], [contact]) absent from this body case are absent from the text too
     if (const auto* sec = scene::case_schema().section(k.section); sec && sec->optional && !c.values.count(k.section))
       continue;
+    // arrays of tables with no table here ([[floe]] in this body case) have no keys to write
+    if (const auto* sec = scene::case_schema().section(k.section); sec && sec->array && c.values.count(k.section) == 0)
+      continue;
     INFO(k.path());
     CHECK(contains(text, "\n" + k.name + " = "));
   }
