@@ -57,7 +57,7 @@ namespace ridgedem::integrate {
 struct SimulationParams {
   double dt = 0.0;                  ///< [s]; ignored when dt_auto
   bool dt_auto = false;             ///< dt = dt_safety × stable-step estimate
-  double dt_safety = 0.5;           ///< factor on the estimate for dt_auto
+  double dt_safety = 0.8;           ///< factor on the estimate for dt_auto
   bool allow_unstable = false;      ///< accept a dt above the estimate
   bool initial_velocity_half_step = false;  ///< state.v/omega already hold v^{−½}, omega^{−½}
   int rotation_iterations = 3;      ///< fixed-point passes for R^{n+½} (>= 1; 2+ recommended)

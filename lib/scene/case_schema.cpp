@@ -555,8 +555,9 @@ Schema make_schema() {
     dt.type = ValueType::number_or_keyword;
     dt.allowed = {"auto"};
     k.push_back(positive(dt));
-    KeyDef sf = number("run", "dt_safety", 0.5, "", kNone,
-                       "fraction of the stable-step estimate used by dt = \"auto\"");
+    KeyDef sf = number("run", "dt_safety", 0.8, "", kNone,
+                       "fraction of the stable-step estimate used by dt = \"auto\" (the beam estimate is a lattice "
+                       "bound at 0.53–0.58 of the measured limit on tessellated floes, so 0.8 runs at ≈ 0.45 of it)");
     sf.min = 0.0;
     sf.min_exclusive = true;
     sf.max = 1.0;

@@ -21,7 +21,7 @@ struct CaseInfo {
 
 struct RunSpec {
   std::optional<double> dt;  ///< [s]; nullopt = "auto"
-  double dt_safety = 0.5;
+  double dt_safety = 0.8;
   bool allow_unstable = false;
   double duration = 0.0;     ///< [s]
   std::uint64_t seed = 0;
