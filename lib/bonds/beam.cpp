@@ -38,9 +38,12 @@ Beam make_beam(const BondFace& face, const ParticleState& state, const BeamMater
   Beam bm;
   bm.i = face.i;
   bm.j = face.j;
-  if (!keep_order && bm.i > bm.j) std::swap(bm.i, bm.j);
+  const bool swapped = !keep_order && bm.i > bm.j;
+  if (swapped) std::swap(bm.i, bm.j);
+  bm.image = face.offset_j != Vec3::Zero();
+  if (bm.image) bm.offset = swapped ? Vec3(-face.offset_j) : face.offset_j;
   const Vec3& x1 = state.x[bm.i];
-  const Vec3& x2 = state.x[bm.j];
+  const Vec3 x2 = node2_position(bm, state.x[bm.j]);
   const Vec3 d = x2 - x1;
   bm.L0 = d.norm();
   if (!(bm.L0 > 0.0)) throw GeometryError("beam: coincident centroids");
@@ -69,7 +72,9 @@ Beam make_beam(const BondFace& face, const ParticleState& state, const BeamMater
   bm.k2_o = bm.E * bm.sec.I2 * (2.0 - bm.phi2) / (L * (1.0 + bm.phi2));
   bm.k3_d = bm.E * bm.sec.I3 * (4.0 + bm.phi3) / (L * (1.0 + bm.phi3));
   bm.k3_o = bm.E * bm.sec.I3 * (2.0 - bm.phi3) / (L * (1.0 + bm.phi3));
-  bm.face_body = state.q[bm.i].conjugate() * (face.centroid - x1);
+  // The face centroid is on face.i's side; after a swap node 1 is face.j, whose copy touching it is shifted by −offset_j.
+  const Vec3 centroid = (swapped && bm.image) ? Vec3(face.centroid - face.offset_j) : face.centroid;
+  bm.face_body = state.q[bm.i].conjugate() * (centroid - x1);
   bm.sigma_f = mat.sigma_f;
   bm.tau_f = mat.tau_f;
   bm.G_f = mat.G_f;
@@ -234,7 +239,7 @@ double damped_step_limit(double omega, double zeta) {
 }
 
 std::array<BeamMode, 4> beam_modes(const Beam& bm, const ParticleState& s) {
-  const BeamKinematics k = beam_kinematics(bm, s.x[bm.i], s.q[bm.i], s.x[bm.j], s.q[bm.j]);
+  const BeamKinematics k = beam_kinematics(bm, s.x[bm.i], s.q[bm.i], node2_position(bm, s.x[bm.j]), s.q[bm.j]);
   const int id[2] = {bm.i, bm.j};
   double im[2], ii[3][2];  // inverse mass; inverse inertia about e1, e2, e3
   for (int a = 0; a < 2; ++a) {

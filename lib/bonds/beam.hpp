@@ -22,6 +22,12 @@
 //
 // Sign conventions: all loads returned are exerted BY the beam ON the particles (add them to the accumulators);
 // tension is N > 0 and pulls the particles together; node 1 = particle i, node 2 = particle j, e1 points i -> j.
+//
+// Periodic images (the ridging scene's periodic lateral boundary): a beam may join particle i to an IMAGE of
+// particle j, the copy translated by a constant world vector (Beam::offset, e.g. W e_y across a y-seam). Node 2
+// is then at x_j + offset, with the orientation and velocity of j (a translated copy rotates and moves with its
+// original). Particles never wrap, so the offset is fixed at creation. Beams without an image (Beam::image false)
+// take exactly the non-periodic code path.
 #pragma once
 #include <array>
 #include <cstdint>
@@ -64,6 +70,9 @@ struct BondFace {
   double area = 0.0;            ///< face area b h [m^2]; the height is area / b
   Vec3 centroid = Vec3::Zero(); ///< face centroid, world [m] (used for failure positions)
   Vec3 normal = Vec3::UnitX();  ///< face normal, world (informative; the beam axis is the centroid chord)
+  /// The face joins i to the image of j at x_j + offset_j (periodic boundaries; zero = j itself) [m]. The
+  /// centroid above is on i's side.
+  Vec3 offset_j = Vec3::Zero();
 };
 
 enum class BondState : std::uint8_t { intact = 0, softening = 1, broken = 2 };
@@ -71,7 +80,9 @@ enum class BondState : std::uint8_t { intact = 0, softening = 1, broken = 2 };
 /// One beam. Built once; the kernel below reads it, BeamSet owns the history fields.
 struct Beam {
   std::int32_t i = -1, j = -1;  ///< node 1 and node 2 particles
-  double L0 = 0.0;              ///< initial chord length |x_j - x_i| [m]
+  bool image = false;           ///< node 2 is the image of j at x_j + offset (periodic boundary)
+  Vec3 offset = Vec3::Zero();   ///< world translation of node 2's image (zero unless image) [m]
+  double L0 = 0.0;              ///< initial chord length |x_j + offset - x_i| [m]
   BeamSection sec;
   double E = 0.0, G = 0.0;      ///< [Pa]
   double phi2 = 0.0, phi3 = 0.0;///< shear parameters 12 E I / (kappa G A L0^2) for bending about e2, e3 [-]
@@ -97,7 +108,8 @@ struct Beam {
 
 /// Builds the beam of `face` between the two particles at their current pose (nodes at the centroids).
 /// The initial frame is e1 = chord i -> j, e3 = `up` made orthogonal to e1 (world z by default; the face
-/// height direction), e2 = e3 x e1. Unless keep_order, node 1 is the smaller particle id.
+/// height direction), e2 = e3 x e1. Unless keep_order, node 1 is the smaller particle id (a face with an image
+/// offset then gets the negated offset, so the beam still joins the same two copies).
 /// Throws GeometryError for coincident centroids or an `up` parallel to the chord.
 Beam make_beam(const BondFace& face, const ParticleState& state, const BeamMaterial& mat,
                const Vec3& up = Vec3::UnitZ(), bool keep_order = false);
@@ -124,6 +136,9 @@ struct EndLoads {
 };
 
 BeamKinematics beam_kinematics(const Beam& bm, const Vec3& x1, const Quat& q1, const Vec3& x2, const Quat& q2);
+
+/// Position of node 2: x_j, or x_j + offset for a beam to an image.
+inline Vec3 node2_position(const Beam& bm, const Vec3& xj) { return bm.image ? Vec3(xj + bm.offset) : xj; }
 
 /// Elastic natural forces of the undamaged beam.
 NaturalForces elastic_forces(const Beam& bm, const BeamKinematics& k);

@@ -86,7 +86,7 @@ void BeamSet::accumulate(const ForceContext& ctx, ParticleState& s) {
     flag_[b] = 0;
     if (bm.state == BondState::broken) continue;
     const int i = bm.i, j = bm.j;
-    const BeamKinematics k = beam_kinematics(bm, s.x[i], s.q[i], s.x[j], s.q[j]);
+    const BeamKinematics k = beam_kinematics(bm, s.x[i], s.q[i], node2_position(bm, s.x[j]), s.q[j]);
     const NaturalForces fe = elastic_forces(bm, k);
     const double U0 = strain_energy(bm, k);
     if (bm.sigma_f > 0.0 && bm.tau_f > 0.0) {

@@ -16,7 +16,8 @@
 //
 // Contact coupling (model.md §1.2.7): a pair joined by an intact beam is excluded from contact; from the onset of
 // softening on, the pair is a contact candidate. The contact module reads excludes_contact(i, j) or follows
-// events() with its own cursor (events are appended in beam order within a step).
+// events() with its own cursor (events are appended in beam order within a step). A beam to a periodic image
+// (Beam::image) excludes the pair (i, j) the same way: the contact module pairs i with the same image of j.
 #pragma once
 #include <array>
 #include <cstdint>

@@ -16,6 +16,22 @@
 // the build (r_k = bounding radius about the centroid), so while max_k d_k <= skin/2 every current AABB lies
 // inside its inflated build AABB and the list is a superset of the touching pairs. update() rebuilds when
 // max d_k > skin/2, when the body count changes, or after invalidate() (exclusions changed, beam softened).
+//
+// Periodic along y (set_periodic_y, the ridging scene's `lateral = "periodic"`): space repeats with period W
+// along y and every body stands for all its copies x + m W e_y; positions are never wrapped. A candidate is then
+// a pair (i, j) together with the image shift s of j: body i meets the copy of j at x_j + s W e_y (shifts()).
+// Minimum image: each non-invariant body's inflated y-extent must be below W/2 (checked at every rebuild,
+// GeometryError otherwise), so at most one image of j can meet i and the pair key stays unique. The grid bins y
+// modulo W (W split into an integer number of cells; a box is binned at its lower y wrapped into [0, W), and
+// its cell range wraps around); a pair is reported by the cell holding the lowest common cell index of the two
+// boxes' integer y ranges (the image's range shifted by the matching multiple of the cell count — integer
+// arithmetic, so rounding at the seam can neither lose nor duplicate a pair; the ranges are padded by 1e-9 W so
+// that boxes touching within round-off of a cell boundary still share a cell). Bodies marked y-invariant (the
+// rigid floe spanning the channel and beyond) are exempt from images: they are always met with shift 0, tested
+// like large bodies. Without set_periodic_y nothing changes (the non-periodic code path is untouched).
+// A pair that stays a candidate across a rebuild keeps its shift (and so its contact history is that of the same
+// image): between consecutive rebuilds bodies move at most skin/2, so a new shift would need j's two images to
+// lie within ~2 skin of i at once, which the W/2 extent rule excludes.
 #pragma once
 #include <cstdint>
 #include <functional>
@@ -40,6 +56,23 @@ class BroadPhase {
   /// Forces a rebuild at the next update().
   void invalidate() { dirty_ = true; }
 
+  /// Periodic along y with period `period` [m] (> 0; 0 switches it off). `y_invariant[k] != 0` marks body k as
+  /// exempt from images (it spans the periodic direction; met only at shift 0); missing entries count as 0.
+  /// Throws InputError for a negative or non-finite period.
+  void set_periodic_y(double period, std::vector<std::uint8_t> y_invariant = {});
+  bool periodic() const { return period_ > 0.0; }
+  double period_y() const { return period_; }
+  /// Periodic only: image shift s of the second body of pairs()[k] (the pair is i with j + s W e_y); empty
+  /// otherwise.
+  const std::vector<std::int32_t>& shifts() const { return shifts_; }
+  /// Shift of the candidate `key`, looked up at index k first (records merged from pairs() are in the same
+  /// order), else by binary search; 0 if not periodic or not a candidate.
+  std::int32_t shift_of(std::size_t k, std::uint64_t key) const;
+  /// World translation of the second body's image for pairs()[k] (see shift_of) [m].
+  Vec3 image_offset(std::size_t k, std::uint64_t key) const {
+    return Vec3(0.0, shift_of(k, key) * period_, 0.0);
+  }
+
   /// Rebuilds the list if the rule above demands it; returns true if it did. `shapes` must be posed at `s`.
   bool update(const ParticleState& s, const geometry::PosedShapes& shapes);
 
@@ -52,6 +85,7 @@ class BroadPhase {
 
  private:
   void rebuild(const ParticleState& s, const geometry::PosedShapes& shapes);
+  void rebuild_periodic(const ParticleState& s);
   bool keep(const ParticleState& s, std::int32_t i, std::int32_t j) const;
 
   double skin_, large_factor_;
@@ -61,6 +95,13 @@ class BroadPhase {
   Exclusion exclude_;
   std::vector<std::uint64_t> excluded_;
   std::vector<std::uint64_t> pairs_;
+  // Periodic along y:
+  double period_ = 0.0;
+  std::vector<std::uint8_t> y_invariant_;
+  std::vector<std::int32_t> shifts_;
+  std::vector<std::int64_t> wrap_, ylo_cell_, yhi_cell_;  // per body: floor(lo_y / W), y cell range (unwrapped)
+  std::vector<double> ywlo_, ywhi_;                       // per body: inflated y range translated by -wrap W
+  std::vector<std::vector<std::pair<std::uint64_t, std::int32_t>>> thread_shifted_;
   // Build snapshot:
   std::vector<Vec3> x0_;
   std::vector<Quat> q0_;

@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "geometry/overlap.hpp"
+#include "contact/periodic_image.hpp"
 
 namespace ridgedem::contact {
 
@@ -62,13 +63,20 @@ void ContactModel::accumulate(const ForceContext& ctx, ParticleState& s) {
     ContactRecord& rec = recs[k];
     const std::int32_t i = key_first(rec.key), j = key_second(rec.key);
     geometry::Overlap ov;
-    if (shapes_.aabb[i].overlaps(shapes_.aabb[j])) {
+    // Periodic boundaries (broad_phase.hpp): the pair may be i with an image of j (periodic_image.hpp).
+    const std::int32_t image = broad_.periodic() ? broad_.shift_of(static_cast<std::size_t>(k), rec.key) : 0;
+    if (image == 0) {
+      if (shapes_.aabb[i].overlaps(shapes_.aabb[j])) {
+        ++tests;
+        geometry::overlap(shapes_.world[i], shapes_.world[j], ov, &rec.hint);
+      }
+    } else if (overlap_with_image(shapes_, i, j, Vec3(0.0, image * broad_.period_y(), 0.0), ov, &rec.hint)) {
       ++tests;
-      geometry::overlap(shapes_.world[i], shapes_.world[j], ov, &rec.hint);
     }
     PairKinematics kin;
     kin.x_i = s.x[i];
     kin.x_j = s.x[j];
+    if (image != 0) kin.x_j.y() += image * broad_.period_y();
     kin.v_i = s.v[i];
     kin.v_j = s.v[j];
     kin.w_i = s.omega[i];

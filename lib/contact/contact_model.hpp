@@ -4,7 +4,8 @@
 // Per step: (1) the broad phase updates its Verlet list (rebuild rule in broad_phase.hpp) and, on a rebuild, the
 // history is merged with the new sorted candidates and the per-particle gather lists are rebuilt;
 // (2) in parallel over candidate pairs (i < j): cheap AABB rejection on the current boxes, then
-// geometry::overlap(world[i], world[j]) with the pair's hint, then evaluate_pair (pair_force.hpp) into a per-pair
+// geometry::overlap(world[i], world[j]) (or with j's periodic image when the broad phase is periodic,
+// periodic_image.hpp) with the pair's hint, then evaluate_pair (pair_force.hpp) into a per-pair
 // result; (3) in parallel over particles, each particle sums its pairs' results in ascending pair order and
 // adds them to state.force / state.torque (fixed, non-free bodies included: their sums are reaction forces).
 // Each particle's sum has a fixed order, so the result is bit-identical for ANY thread count.

@@ -3,6 +3,10 @@
 // rectangle by the perpendicular bisectors of the Delaunay neighbours, in coordinates local to the generator
 // (small magnitudes, so round-off is relative to d̄, not to the floe size). Each polygon edge remembers which
 // bisector (neighbour) or domain side produced it, which gives the adjacency without matching geometry.
+// Periodic along y: the points triangulated are the generators and their two images (index i + n: y + W,
+// i + 2n: y − W); an edge label L >= 0 then names copy L / n of generator L mod n, converted after clipping into
+// (neighbour, shift). The starting rectangle of cell i spans |y − z_i,y| <= W, whose y-sides (label kSeamBox)
+// must be clipped away by the neighbours' bisectors (true whenever the strip holds more than a column of cells).
 #include "geometry/floe_tessellation.hpp"
 
 #include <algorithm>
@@ -27,10 +31,13 @@ constexpr int kMaxSides = std::min({ConvexPolyhedron::kMaxVertices / 2, ConvexPo
 constexpr int kParallelCells = 4096;
 // Separate stream for the front profile so that the profile does not depend on how many generators were drawn.
 constexpr std::uint64_t kProfileStream = 0x6a09e667f3bcc908ULL;
+// Label of the y-sides of a periodic cell's starting rectangle (must not survive the clipping).
+constexpr int kSeamBox = -2;
 
 struct Cell2 {
   std::vector<Vec2> p, q;   // polygon in local coordinates (relative to the generator); q is scratch
   std::vector<int> lab, lq; // label of edge k (p_k → p_k+1): neighbour index, or −1 for the domain boundary
+  std::vector<int> sh;      // periodic only: image shift of edge k's neighbour (its copy at y + sh·W)
   double area = 0.0;        // [m^2]
   Vec2 centroid_local = Vec2::Zero();
   double energy = 0.0;      // ∫ |x − z|² dA [m^4]
@@ -66,11 +73,16 @@ void clip(Cell2& c, const Vec2& nhat, double h, int j, double eps) {
 }
 
 void voronoi_cell(int i, const std::vector<Vec2>& z, const cgal::DelaunayGraph& g, double lx, double w,
-                  double dbar, Cell2& c) {
+                  double dbar, bool periodic, Cell2& c) {
   const Vec2 zi = z[i];
-  c.p.assign({Vec2(-zi.x(), -zi.y()), Vec2(lx - zi.x(), -zi.y()), Vec2(lx - zi.x(), w - zi.y()),
-              Vec2(-zi.x(), w - zi.y())});
-  c.lab.assign({-1, -1, -1, -1});
+  if (!periodic) {
+    c.p.assign({Vec2(-zi.x(), -zi.y()), Vec2(lx - zi.x(), -zi.y()), Vec2(lx - zi.x(), w - zi.y()),
+                Vec2(-zi.x(), w - zi.y())});
+    c.lab.assign({-1, -1, -1, -1});
+  } else {  // the strip around the generator, one period each way; rear/front sides keep label −1
+    c.p.assign({Vec2(-zi.x(), -w), Vec2(lx - zi.x(), -w), Vec2(lx - zi.x(), w), Vec2(-zi.x(), w)});
+    c.lab.assign({kSeamBox, -1, kSeamBox, -1});
+  }
   const double eps = kClipEps * dbar;
   for (int k = g.offset[i]; k < g.offset[i + 1]; ++k) {
     const int j = g.neighbour[k];
@@ -123,12 +135,48 @@ struct LloydResult {
   bool converged = false;
 };
 
-void compute_cells(const std::vector<Vec2>& z, const cgal::DelaunayGraph& g, double lx, double w, double dbar,
-                   std::vector<Cell2>& cells) {
-  const int n = static_cast<int>(z.size());
+// `z` holds the n generators (non-periodic) or the generators and their two images (periodic, 3n points).
+void compute_cells(const std::vector<Vec2>& z, int n, const cgal::DelaunayGraph& g, double lx, double w, double dbar,
+                   bool periodic, std::vector<Cell2>& cells) {
   cells.resize(n);
-#pragma omp parallel for schedule(static) if (n >= kParallelCells)
-  for (int i = 0; i < n; ++i) voronoi_cell(i, z, g, lx, w, dbar, cells[i]);
+  bool seam_box_left = false;
+#pragma omp parallel for schedule(static) reduction(|| : seam_box_left) if (n >= kParallelCells)
+  for (int i = 0; i < n; ++i) {
+    Cell2& c = cells[i];
+    voronoi_cell(i, z, g, lx, w, dbar, periodic, c);
+    if (!periodic) continue;
+    const int m = static_cast<int>(c.lab.size());
+    c.sh.assign(m, 0);
+    for (int k = 0; k < m; ++k) {
+      const int L = c.lab[k];
+      if (L == kSeamBox) seam_box_left = true;
+      if (L < 0) continue;
+      const int copy = L / n;
+      c.lab[k] = L - copy * n;
+      c.sh[k] = copy == 1 ? 1 : (copy == 2 ? -1 : 0);
+      if (c.lab[k] == i) seam_box_left = true;  // a cell touching its own image: the strip is too narrow
+    }
+  }
+  if (seam_box_left)
+    throw GeometryError("floe tessellation: periodic_y needs a strip several cells wide (a cell spans the period)");
+}
+
+// Periodic: the generators followed by their images at y + W and y − W.
+void periodic_points(const std::vector<Vec2>& z, double w, std::vector<Vec2>& out) {
+  const std::size_t n = z.size();
+  out.resize(3 * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    out[i] = z[i];
+    out[i + n] = Vec2(z[i].x(), z[i].y() + w);
+    out[i + 2 * n] = Vec2(z[i].x(), z[i].y() - w);
+  }
+}
+
+// Periodic: brings a generator's y back into [0, W).
+inline void wrap_y(Vec2& z, double w) {
+  if (z.y() < 0.0) z.y() += w;
+  else if (z.y() >= w) z.y() -= w;
+  if (z.y() >= w || z.y() < 0.0) z.y() = 0.0;  // round-off of y + w at y = −tiny
 }
 
 LloydResult lloyd(int n, double lx, double w, const FloeTessellationParams& P, Rng& rng) {
@@ -142,14 +190,24 @@ LloydResult lloyd(int n, double lx, double w, const FloeTessellationParams& P, R
   const double omega = P.lloyd_relaxation;
   std::vector<Vec2> z_prev, step_prev;  // last accepted generators and their centroid offsets (for a rejected step)
   bool relaxed = false;                 // the step that produced r.z used omega > 1
+  const bool periodic = P.periodic_y;
+  std::vector<Vec2> zz;                 // periodic: generators and images
   for (int it = 0;; ++it) {
-    r.graph = cgal::delaunay_graph(r.z);
-    compute_cells(r.z, r.graph, lx, w, dbar, r.cells);
+    if (!periodic) {
+      r.graph = cgal::delaunay_graph(r.z);
+      compute_cells(r.z, n, r.graph, lx, w, dbar, false, r.cells);
+    } else {
+      periodic_points(r.z, w, zz);
+      r.graph = cgal::delaunay_graph(zz);
+      compute_cells(zz, n, r.graph, lx, w, dbar, true, r.cells);
+    }
     double e = 0.0, m2 = 0.0;
     for (int i = 0; i < n; ++i) e += r.cells[i].energy;
     if (relaxed && !(e < r.energy.back())) {
       // The over-relaxed step did not lower the energy: redo it as a plain Lloyd step (which always does).
       for (int i = 0; i < n; ++i) r.z[i] = z_prev[i] + step_prev[i];
+      if (periodic)
+        for (int i = 0; i < n; ++i) wrap_y(r.z[i], w);
       relaxed = false;
       ++r.rejected;
       --it;
@@ -169,12 +227,14 @@ LloydResult lloyd(int n, double lx, double w, const FloeTessellationParams& P, R
       for (int i = 0; i < n; ++i) step_prev[i] = r.cells[i].centroid_local;
     }
     for (int i = 0; i < n; ++i) r.z[i] += omega * r.cells[i].centroid_local;
+    if (periodic)
+      for (int i = 0; i < n; ++i) wrap_y(r.z[i], w);
   }
   return r;
 }
 
 // Mean centroid distance over Delaunay pairs sharing an edge of at least the sliver width (all cells).
-double mean_neighbour_distance(const LloydResult& r, double min_width) {
+double mean_neighbour_distance(const LloydResult& r, double min_width, double w) {
   double sum = 0.0;
   long count = 0;
   const int n = static_cast<int>(r.z.size());
@@ -184,7 +244,13 @@ double mean_neighbour_distance(const LloydResult& r, double min_width) {
     for (int k = 0; k < m; ++k) {
       const int j = c.lab[k];
       if (j <= i || (c.p[(k + 1) % m] - c.p[k]).norm() < min_width) continue;
-      sum += ((r.z[j] + r.cells[j].centroid_local) - (r.z[i] + c.centroid_local)).norm();
+      if (c.sh.empty()) {
+        sum += ((r.z[j] + r.cells[j].centroid_local) - (r.z[i] + c.centroid_local)).norm();
+      } else {  // periodic: also the pairs across the seam (j < i from this side is counted from j's side)
+        Vec2 cj = r.z[j] + r.cells[j].centroid_local;
+        cj.y() += c.sh[k] * w;
+        sum += (cj - (r.z[i] + c.centroid_local)).norm();
+      }
       ++count;
     }
   }
@@ -199,6 +265,7 @@ void require(bool ok, const std::string& key, double value, const std::string& r
 
 double FrontProfile::operator()(double y) const {
   if (nodes.size() < 2 || !(spacing > 0.0)) return 0.0;
+  if (period > 0.0) y -= period * std::floor((y - y0) / period);  // into [y0, y0 + period)
   const double t = (y - y0) / spacing;
   const int last = static_cast<int>(nodes.size()) - 2;
   const int k = std::clamp(static_cast<int>(std::floor(t)), 0, last);
@@ -218,6 +285,8 @@ FloeTessellation tessellate_floe(const FloeTessellationParams& P) {
           "must lie in [1, 2)");
   require(P.size_passes >= 0, "size_passes", P.size_passes, "must be >= 0");
   require(P.sliver_rel >= 0.0, "sliver_rel", P.sliver_rel, "must be >= 0");
+  if (P.periodic_y)
+    require(P.width >= 2.0 * P.mean_size, "width", P.width, "periodic_y needs a width of at least 2 mean_size");
   const double dbar = P.mean_size;
   if (P.uneven_front) {
     require(P.front_margin > 1.0, "front_margin", P.front_margin, "must exceed 1 (units of mean_size)");
@@ -234,13 +303,24 @@ FloeTessellation tessellate_floe(const FloeTessellationParams& P) {
   const double min_width = P.sliver_rel * dbar;
 
   // Front profile first, from its own stream.
-  if (P.uneven_front) {
+  if (P.uneven_front && !P.periodic_y) {
     Rng prng(P.seed ^ kProfileStream);
     out.front.amplitude = P.front_amplitude;
     out.front.spacing = P.front_correlation;
     out.front.y0 = -prng.uniform(0.0, P.front_correlation);
     const int nodes = static_cast<int>(std::ceil(w / P.front_correlation)) + 2;
     for (int k = 0; k < nodes; ++k) out.front.nodes.push_back(prng.uniform(-1.0, 1.0));
+  } else if (P.uneven_front) {
+    // W-periodic profile: m nodes per period (spacing W/m closest to the correlation length), closed by a copy
+    // of the first node, so a(y + W) = a(y) with continuous slope across the seam.
+    Rng prng(P.seed ^ kProfileStream);
+    const int m = std::max(2, static_cast<int>(std::lround(w / P.front_correlation)));
+    out.front.amplitude = P.front_amplitude;
+    out.front.spacing = w / m;
+    out.front.period = w;
+    out.front.y0 = -prng.uniform(0.0, out.front.spacing);
+    for (int k = 0; k < m; ++k) out.front.nodes.push_back(prng.uniform(-1.0, 1.0));
+    out.front.nodes.push_back(out.front.nodes.front());
   }
 
   // Lloyd, with optional rescaling passes of N.
@@ -252,7 +332,7 @@ FloeTessellation tessellate_floe(const FloeTessellationParams& P) {
     r = lloyd(n, lx, w, P, rng);
     out.stats.size_passes = pass;
     if (pass >= P.size_passes) break;
-    const double d = mean_neighbour_distance(r, min_width);
+    const double d = mean_neighbour_distance(r, min_width, w);
     if (!(d > 0.0) || std::abs(d / dbar - 1.0) <= P.size_tolerance) break;
     n_real = n * (d / dbar) * (d / dbar);
   }
@@ -297,9 +377,11 @@ FloeTessellation tessellate_floe(const FloeTessellationParams& P) {
     fc.area = c.area;
     fc.polygon.resize(m);
     fc.edge_neighbour.resize(m);
+    fc.edge_shift.assign(m, 0);
     for (int k = 0; k < m; ++k) {
       fc.polygon[k] = r.z[i] + c.p[k];
       fc.edge_neighbour[k] = c.lab[k] >= 0 ? id[c.lab[k]] : -1;
+      if (!c.sh.empty() && fc.edge_neighbour[k] >= 0) fc.edge_shift[k] = c.sh[k];
       if (P.uneven_front && fc.polygon[k].x() >= lx - kClipEps * dbar)
         throw InputError("floe_tessellation.front_amplitude", std::to_string(P.front_amplitude),
                          "a kept cell reaches the end of the generation domain; lower it or raise front_margin");
@@ -316,6 +398,7 @@ FloeTessellation tessellate_floe(const FloeTessellationParams& P) {
     for (int k = 0; k < m; ++k) {
       const int j = c.edge_neighbour[k];
       if (j <= i) continue;
+      const int shift = c.edge_shift[k];
       const Vec2 a = c.polygon[k], b = c.polygon[(k + 1) % m];
       const double len = (b - a).norm();
       if (len < min_width) {
@@ -330,13 +413,22 @@ FloeTessellation tessellate_floe(const FloeTessellationParams& P) {
       const Vec2 mid = 0.5 * (a + b);
       f.centroid = Vec3(mid.x(), mid.y(), zc);
       f.normal = Vec3((b.y() - a.y()) / len, -(b.x() - a.x()) / len, 0.0);  // outward of a CCW polygon
+      f.shift = shift;
       out.faces.push_back(f);
-      dsum += (out.cells[j].centroid - c.centroid).norm();
-      gsum += (out.cells[j].generator - c.generator).norm();
+      if (shift == 0) {
+        dsum += (out.cells[j].centroid - c.centroid).norm();
+        gsum += (out.cells[j].generator - c.generator).norm();
+      } else {
+        const Vec2 t(0.0, shift * w);
+        dsum += (out.cells[j].centroid + t - c.centroid).norm();
+        gsum += (out.cells[j].generator + t - c.generator).norm();
+      }
     }
   }
   std::sort(out.faces.begin(), out.faces.end(),
-            [](const FloeFace& a, const FloeFace& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
+            [](const FloeFace& a, const FloeFace& b) {
+              return a.i != b.i ? a.i < b.i : (a.j != b.j ? a.j < b.j : a.shift < b.shift);
+            });
 
   FloeTessellationStats& s = out.stats;
   s.cells = kept;

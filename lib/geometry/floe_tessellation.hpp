@@ -20,6 +20,16 @@
 // whose generator satisfies x < L_f + a(y) are kept, with a(y) a seeded random profile (|a| ≤ amplitude, smooth
 // interpolation between random node values spaced by the correlation length); lateral and rear edges stay
 // straight (clipped).
+// Periodic along y (params.periodic_y, the ridging scene's `lateral = "periodic"`): the CVT is built on the
+// y-periodic strip [0, L_f] × ℝ with period W. Generators live in y ∈ [0, W) (a Lloyd move that leaves it is
+// wrapped by ±W); every Lloyd step triangulates the generators together with their images at y ± W, and cell i is
+// the rectangle x ∈ [0, L_f], |y − z_i,y| ≤ W clipped by the bisectors of its Delaunay neighbours among all three
+// copies, so cells near the seam are whole Voronoi cells of the periodic point set (they may reach past y = 0 or
+// y = W: polygons are not wrapped, each cell stays in one piece around its generator). A face across the seam
+// joins cell i to the copy of cell j translated by shift·W e_y (FloeFace::shift, FloeCell::edge_shift, ∈ {−1, 0,
+// 1}). The cells tile the strip: Σ areas = L_f W. The uneven front's profile is then W-periodic (node spacing
+// W / round(W / correlation)). Needs W ≥ 2 d̄ (a cell may not neighbour its own image); the rear and front edges
+// are as above. With periodic_y = false every result is bit-identical to the non-periodic algorithm.
 //
 // Every dimensional number is an argument; the only built-in numbers are dimensionless (round-off guards relative
 // to d̄). Deterministic: the same parameters give the same result bit for bit (the per-cell work is parallel but
@@ -51,6 +61,7 @@ struct FloeTessellationParams {
   double front_amplitude = 0.0;   ///< max |a(y)| [m]; must not exceed (front_margin − 1)·d̄
   double front_correlation = 0.0; ///< spacing of the profile's random nodes [m] (> 0 when uneven)
   double front_margin = 2.0;      ///< generation domain extends to L_f + front_margin·d̄ [-]
+  bool periodic_y = false;        ///< periodic along y with period W (see header); needs W >= 2·d̄
 };
 
 /// The random front profile a(y) = A·g(y): node values u_k ∈ [−1, 1] at y_k = y0 + k·ℓ, smoothstep-interpolated,
@@ -60,6 +71,7 @@ struct FrontProfile {
   double spacing = 0.0;       ///< ℓ [m]
   double y0 = 0.0;            ///< first node [m]
   std::vector<double> nodes;  ///< u_k [-]
+  double period = 0.0;        ///< > 0: a(y) is periodic with this period [m] (nodes.back() == nodes.front())
   double operator()(double y) const;  ///< a(y) [m]; 0 if no profile
 };
 
@@ -67,6 +79,8 @@ struct FloeCell {
   std::vector<Vec2> polygon;  ///< counter-clockwise vertices [m]
   std::vector<int> edge_neighbour;  ///< per polygon edge k (vertex k → k+1): the neighbouring cell id, or −1 for
                                     ///< the domain boundary / a removed cell beyond the front
+  std::vector<int> edge_shift;      ///< per polygon edge: the neighbour is cell edge_neighbour[k]'s copy at
+                                    ///< y + edge_shift[k]·W (periodic_y; always 0 otherwise) [-]
   ConvexPolyhedron shape;     ///< the prism in world coordinates [m]
   Vec2 generator = Vec2::Zero();  ///< [m]
   Vec2 centroid = Vec2::Zero();   ///< area centroid [m]
@@ -80,6 +94,8 @@ struct FloeFace {
   double area = 0.0;         ///< b·h with h = z_top − z_bottom [m^2]
   Vec3 centroid = Vec3::Zero();  ///< of the shared rectangle [m]
   Vec3 normal = Vec3::Zero();    ///< unit, horizontal, pointing from i to j
+  int shift = 0;             ///< periodic_y: the face joins cell i to cell j's copy at y + shift·W (−1, 0, 1);
+                             ///< centroid and normal are those of cell i's side [-]
 };
 
 struct FloeTessellationStats {
@@ -100,7 +116,7 @@ struct FloeTessellationStats {
 struct FloeTessellation {
   FloeTessellationParams params;
   std::vector<FloeCell> cells;
-  std::vector<FloeFace> faces;  ///< sorted by (i, j)
+  std::vector<FloeFace> faces;  ///< sorted by (i, j, shift)
   FrontProfile front;           ///< empty unless params.uneven_front
   FloeTessellationStats stats;
 };

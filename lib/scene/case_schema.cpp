@@ -468,6 +468,21 @@ KeyDef vec3(std::string sec, std::string name, std::vector<double> def, std::str
   return k;
 }
 
+/// The Lloyd iteration keys of a tessellated floe, shared by [ridging] and [[floe]].
+void add_lloyd_keys(std::vector<KeyDef>& k, const std::string& sec) {
+  KeyDef lt = number(sec, "lloyd_tol", 1e-3, "", kNone, "Lloyd stops when the RMS generator move < this × cell size");
+  k.push_back(positive(lt));
+  KeyDef li = typed(ValueType::integer, sec, "lloyd_max_iter", std::int64_t{200}, "cap on Lloyd iterations");
+  k.push_back(unscaled(positive(li)));
+  KeyDef lr = number(sec, "lloyd_relaxation", 1.8, "", kNone,
+                     "over-relaxation ω of the Lloyd moves z += ω (c − z) (1 = plain Lloyd, which needs more than 200 "
+                     "iterations on lab-scale floes); a step that does not lower the CVT energy is redone plainly");
+  lr.min = 1.0;
+  lr.max = 2.0;
+  lr.max_exclusive = true;
+  k.push_back(lr);
+}
+
 /// The ice material keys, shared by [ice] (ridging) and every [[floe]] table.
 void add_material_keys(std::vector<KeyDef>& k, const std::string& sec) {
     constexpr Dim kStress{1, -1, -2};
@@ -668,15 +683,7 @@ Schema make_schema() {
     KeyDef fc = number("floe", "front_correlation_ratio", 3.0, "", kNone,
                        "spacing of the uneven edge's random nodes / cell size");
     k.push_back(positive(fc));
-    KeyDef lt = number("floe", "lloyd_tol", 1e-3, "", kNone, "Lloyd stops when the RMS generator move < this × cell size");
-    k.push_back(positive(lt));
-    KeyDef li = typed(ValueType::integer, "floe", "lloyd_max_iter", std::int64_t{200}, "cap on Lloyd iterations");
-    k.push_back(unscaled(positive(li)));
-    KeyDef lr = number("floe", "lloyd_relaxation", 1.8, "", kNone, "over-relaxation ω of the Lloyd moves (1 = plain Lloyd)");
-    lr.min = 1.0;
-    lr.max = 2.0;
-    lr.max_exclusive = true;
-    k.push_back(lr);
+    add_lloyd_keys(k, "floe");
     k.push_back(vec3("floe", "position", {0.0, 0.0, 0.0}, "m", kLength,
                      "world position of the floe frame's origin (rear-left corner at the waterline, see the section)"));
     k.push_back(vec3("floe", "orientation_axis", {0.0, 0.0, 1.0}, "", kNone,
@@ -733,17 +740,7 @@ Schema make_schema() {
     ratio("ridging", "front_amplitude_ratio", 1.0, "max deviation of the uneven front edge / cell size (0 = straight) [I]",
           false);
     ratio("ridging", "front_correlation_ratio", 3.0, "spacing of the front profile's random nodes / cell size [I]");
-    KeyDef lt = number("ridging", "lloyd_tol", 1e-3, "", kNone, "Lloyd stops when the RMS generator move < this × cell size");
-    k.push_back(positive(lt));
-    KeyDef li = typed(ValueType::integer, "ridging", "lloyd_max_iter", std::int64_t{200}, "cap on Lloyd iterations");
-    k.push_back(unscaled(positive(li)));
-    KeyDef lr = number("ridging", "lloyd_relaxation", 1.8, "", kNone,
-                       "over-relaxation ω of the Lloyd moves z += ω (c − z) (1 = plain Lloyd, which needs more than 200 "
-                       "iterations on lab-scale floes); a step that does not lower the CVT energy is redone plainly");
-    lr.min = 1.0;
-    lr.max = 2.0;
-    lr.max_exclusive = true;
-    k.push_back(lr);
+    add_lloyd_keys(k, "ridging");
     KeyDef v = number("ridging", "velocity", Value{}, "m s^-1", kVelocity,
                       "pushing speed of the deformable floe (0.05 m/s in the paper's lab-scale runs [P §2.2.1])");
     k.push_back(positive(v));
@@ -765,11 +762,16 @@ Schema make_schema() {
     ratio("ridging", "initial_gap_ratio", 1.0, "gap between the floe's furthest front point and the rigid floe / cell size [I]",
           false);
     KeyDef lat = typed(ValueType::string, "ridging", "lateral", std::string("side_floes"),
-                       "lateral boundary: fixed side floes with a gap [P §2.2.1] (periodic boundaries are not implemented)");
-    lat.allowed = {"side_floes"};
+                       "lateral boundary: \"side_floes\" = fixed side floes with a gap [P §2.2.1]; \"periodic\" = "
+                       "periodic along y with period floe_width (bodies, beams and contacts wrap across y = 0 / W; "
+                       "no side floes; the rigid floe spans y from −W to 2W), the cheaper alternative");
+    lat.allowed = {"side_floes", "periodic"};
     k.push_back(unscaled(lat));
-    req_len("side_gap", "lateral gap between the deformable floe and each side floe (1 cm at lab scale [P §2.2.1])");
-    ratio("ridging", "side_width_ratio", 4.0, "width of each side floe / cell size [I]");
+    KeyDef sg = number("ridging", "side_gap", Value{}, "m", kLength,
+                       "lateral gap between the deformable floe and each side floe (1 cm at lab scale [P §2.2.1])");
+    k.push_back(when(positive(sg), "lateral", "side_floes"));
+    KeyDef sw = number("ridging", "side_width_ratio", 4.0, "", kNone, "width of each side floe / cell size [I]");
+    k.push_back(when(positive(sw), "lateral", "side_floes"));
     KeyDef pd = number("ridging", "profile_delta", Value{std::vector<double>{}}, "m", kLength,
                        "pushed distances δ at which ridge profiles are recorded (/profiles); D and W are in /series always");
     pd.type = ValueType::vector;

@@ -19,6 +19,14 @@ Vec3 unit_or_throw(const Vec3& v, const std::string& path) {
   return v / n;
 }
 
+/// The axis-angle orientation (orientation_axis, orientation_angle in degrees) of table `index` of `sec`.
+Quat orientation_of(const CaseValues& v, const char* sec, std::size_t index) {
+  const Vec3 axis = unit_or_throw(to_vec3(v.vector(sec, "orientation_axis", index)),
+                                  case_schema().display_path(sec, index, "orientation_axis"));
+  const double angle = v.number(sec, "orientation_angle", index) * std::numbers::pi / 180.0;
+  return Quat(Eigen::AngleAxisd(angle, axis));
+}
+
 Motion motion_of(const std::string& s) {
   if (s == "fixed") return Motion::fixed;
   if (s == "kinematic") return Motion::kinematic;
@@ -128,10 +136,7 @@ CaseSpec case_spec_from_values(CaseValues values, std::string base_dir, std::str
     }
     b.anchor_centroid = v.string("body", "anchor", i) == "centroid";
     b.position = to_vec3(v.vector("body", "position", i));
-    const Vec3 axis = unit_or_throw(to_vec3(v.vector("body", "orientation_axis", i)),
-                                    schema.display_path("body", i, "orientation_axis"));
-    const double angle = v.number("body", "orientation_angle", i) * std::numbers::pi / 180.0;
-    b.orientation = Quat(Eigen::AngleAxisd(angle, axis));
+    b.orientation = orientation_of(v, "body", i);
     b.velocity = to_vec3(v.vector("body", "velocity", i));
     b.angular_velocity = to_vec3(v.vector("body", "angular_velocity", i));
     b.density = v.number("body", "density", i);
@@ -162,6 +167,7 @@ CaseSpec case_spec_from_values(CaseValues values, std::string base_dir, std::str
     p.rigid_slope_deg = v.number("ridging", "rigid_slope");
     p.initial_gap = v.number("ridging", "initial_gap_ratio") * p.cell_size;
     p.side_floes = v.string("ridging", "lateral") == "side_floes";
+    p.periodic_y = v.string("ridging", "lateral") == "periodic";
     if (p.side_floes) {  // side_gap and side_width_ratio apply only then (schema `when`)
       p.side_gap = v.number("ridging", "side_gap");
       p.side_width = v.number("ridging", "side_width_ratio") * p.cell_size;
@@ -216,10 +222,7 @@ CaseSpec case_spec_from_values(CaseValues values, std::string base_dir, std::str
         t.front_margin = std::max(2.0, amp / cell + 1.5);
       }
       f.offset = to_vec3(v.vector("floe", "position", i));
-      const Vec3 axis = unit_or_throw(to_vec3(v.vector("floe", "orientation_axis", i)),
-                                      schema.display_path("floe", i, "orientation_axis"));
-      const double angle = v.number("floe", "orientation_angle", i) * std::numbers::pi / 180.0;
-      f.orientation = Quat(Eigen::AngleAxisd(angle, axis));
+      f.orientation = orientation_of(v, "floe", i);
       f.velocity = to_vec3(v.vector("floe", "velocity", i));
       f.motion = motion_of(v.string("floe", "motion", i));
       if (f.motion == Motion::fixed && f.velocity != Vec3::Zero())

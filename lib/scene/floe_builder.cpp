@@ -33,6 +33,7 @@ BuiltFloe add_floe(const FloeSpec& spec, integrate::System& sys) {
     bf.area = f.area;
     bf.centroid = shift.q * f.centroid + spec.offset;
     bf.normal = shift.q * f.normal;
+    if (f.shift != 0) bf.offset_j = shift.q * Vec3(0.0, f.shift * spec.tessellation.width, 0.0);  // periodic_y image
     // The section's height direction is the floe's own z (world z for an unrotated floe).
     out.beams.push_back(bonds::make_beam(bf, sys.state, spec.material, shift.q * Vec3::UnitZ()));
     // Lateral face k of a ConvexPolyhedron::prism is face 2 + k (0 bottom, 1 top); principal_form keeps topology.
@@ -40,9 +41,9 @@ BuiltFloe add_floe(const FloeSpec& spec, integrate::System& sys) {
     const auto& ci = tess.cells[f.i];
     const auto& cj = tess.cells[f.j];
     for (std::size_t k = 0; k < ci.edge_neighbour.size(); ++k)
-      if (ci.edge_neighbour[k] == f.j) bfa.face_a = static_cast<std::int32_t>(2 + k);
+      if (ci.edge_neighbour[k] == f.j && ci.edge_shift[k] == f.shift) bfa.face_a = static_cast<std::int32_t>(2 + k);
     for (std::size_t k = 0; k < cj.edge_neighbour.size(); ++k)
-      if (cj.edge_neighbour[k] == f.i) bfa.face_b = static_cast<std::int32_t>(2 + k);
+      if (cj.edge_neighbour[k] == f.i && cj.edge_shift[k] == -f.shift) bfa.face_b = static_cast<std::int32_t>(2 + k);
     out.beam_faces.push_back(bfa);
     if (bfa.face_a >= 0) sys.set_face_exposed(bf.i, bfa.face_a, false);
     if (bfa.face_b >= 0) sys.set_face_exposed(bf.j, bfa.face_b, false);

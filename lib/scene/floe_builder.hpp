@@ -4,7 +4,8 @@
 // properties, body frame = principal frame), and every pair of cells sharing a lateral face gets one beam
 // (bonds/beam.hpp) whose section is the shared face b × h. Lateral faces shared with a bonded neighbour are
 // interior: they are masked out of the drag (hydro/drag.hpp) until the beam breaks (BondContactCoupling).
-// Every dimensional number comes from FloeSpec; nothing here knows a scenario.
+// Every dimensional number comes from FloeSpec; nothing here knows a scenario. A y-periodic tessellation
+// (tessellation.periodic_y) gives beams across the seam to the image of the neighbour at y ± W (bonds/beam.hpp).
 #pragma once
 #include <cstdint>
 #include <vector>

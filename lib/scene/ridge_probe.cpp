@@ -33,13 +33,26 @@ RidgeProfile RidgeProbe::profile(const ParticleState& s, const geometry::PosedSh
     r.top[l].assign(nbins_, nan);
     r.bottom[l].assign(nbins_, nan);
   }
+  // Does the y-range [lo, hi] meet the band of the line at y? With the periodic lateral boundary particles are
+  // not wrapped, so the box is first moved by whole periods to put its centre in [0, W) and then tested with its
+  // neighbouring images too (a box straddling the seam meets lines on both sides).
+  const double W = p.floe_width;
+  auto meets = [&](double lo, double hi, double y) {
+    if (!p.periodic_y) return !(hi < y - band_ || lo > y + band_);
+    const double s = std::floor(0.5 * (lo + hi) / W) * W;
+    for (int k = -1; k <= 1; ++k) {
+      const double o = s + k * W;
+      if (!(hi - o < y - band_ || lo - o > y + band_)) return true;
+    }
+    return false;
+  };
   for (std::int32_t id : scene_.floe) {
     const auto& bb = shapes.aabb[id];
     const int b0 = std::max(0, static_cast<int>(std::floor((bb.lo.x() - x0_) / bin_)));
     const int b1 = std::min(nbins_ - 1, static_cast<int>(std::floor((bb.hi.x() - x0_) / bin_)));
     if (b1 < b0) continue;
     for (int l = 0; l < 3; ++l) {
-      if (bb.hi.y() < r.line_y[l] - band_ || bb.lo.y() > r.line_y[l] + band_) continue;
+      if (!meets(bb.lo.y(), bb.hi.y(), r.line_y[l])) continue;
       for (int b = b0; b <= b1; ++b) {
         double& t = r.top[l][b];
         double& u = r.bottom[l][b];

@@ -7,6 +7,8 @@
 //     experiments), each line a band of half-width `band` (default d̄/2), binned in x with width `bin` (default
 //     d̄/2): per bin the lowest bottom and highest top of any deformable-ice particle whose posed AABB meets the
 //     band and the bin (AABB-based: exact for upright prisms, an envelope for tilted rubble);
+//   * with the periodic lateral boundary a particle's box is compared with each line modulo W (particles are
+//     not wrapped, so rubble that drifted across the seam is still seen by the lines);
 //   * the rigid floe's thickness is removed from the entire profile as in the paper (§3.1): keel depth
 //     d(x) = z_w − bottom(x) − t_r (so level ice in front of the ridge has a negative d);
 //   * D = max over bins and lines of d(x); W = extent in x of the bins with d(x) > 2 h (rubble deeper than 2h),

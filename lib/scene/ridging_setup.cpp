@@ -43,6 +43,11 @@ RidgingScene build_ridging(const RidgingParams& p, integrate::System& sys) {
   require_nonnegative("ridging.front_amplitude", p.front_amplitude);
   if (!(p.rigid_slope_deg > 0.0 && p.rigid_slope_deg <= 90.0))
     throw InputError("ridging.rigid_slope", std::to_string(p.rigid_slope_deg), "must be in (0, 90] degrees");
+  if (p.periodic_y && p.side_floes)
+    throw InputError("ridging.lateral", "\"periodic\"", "periodic boundaries replace the side floes (set side_floes = false)");
+  if (p.periodic_y && !(p.floe_width >= 4.0 * p.cell_size))
+    throw InputError("ridging.floe_width", std::to_string(p.floe_width),
+                     "a periodic channel needs a width of at least 4 cell sizes (rubble must stay below half the period)");
   if (p.side_floes) {
     require_positive("ridging.side_gap", p.side_gap);
     require_positive("ridging.side_width", p.side_width);
@@ -67,6 +72,7 @@ RidgingScene build_ridging(const RidgingParams& p, integrate::System& sys) {
   tp.lloyd_tol = p.lloyd_tol;
   tp.lloyd_max_iter = p.lloyd_max_iter;
   tp.lloyd_relaxation = p.lloyd_relaxation;
+  tp.periodic_y = p.periodic_y;
   if (p.front_amplitude > 0.0) {
     tp.uneven_front = true;
     tp.front_amplitude = p.front_amplitude;
@@ -105,7 +111,8 @@ RidgingScene build_ridging(const RidgingParams& p, integrate::System& sys) {
   if (!(p.rigid_length > ramp))
     throw InputError("ridging.rigid_length", std::to_string(p.rigid_length),
                      "must exceed the horizontal extent of the sloped edge (" + std::to_string(ramp) + " m)");
-  const double y_margin = p.side_floes ? p.side_gap + p.side_width : 0.0;
+  // Periodic: one period of margin each side (see the header); side floes: the rigid floe spans them too.
+  const double y_margin = p.periodic_y ? p.floe_width : (p.side_floes ? p.side_gap + p.side_width : 0.0);
   const double y_lo = -y_margin, y_hi = p.floe_width + y_margin;
   {
     // Quadrilateral in the (x, z) plane, counter-clockwise, extruded along y: prism() extrudes along its local
@@ -148,6 +155,11 @@ RidgingScene build_ridging(const RidgingParams& p, integrate::System& sys) {
   }
   if (!(cp.skin > 0.0)) cp.skin = 0.1 * p.cell_size;
   auto contact = std::make_unique<contact::ContactModel>(*sys.shapes, cp);
+  if (p.periodic_y) {  // minimum-image contacts; the rigid floe spans the channel and is exempt from images
+    std::vector<std::uint8_t> y_invariant(sys.state.size(), 0);
+    y_invariant[rs.rigid] = 1;
+    contact->broad_phase().set_periodic_y(p.floe_width, std::move(y_invariant));
+  }
   auto coupling = std::make_unique<BondContactCoupling>(beams.get(), contact.get(), floe.beam_faces);
   rs.beams = beams.get();
   rs.contact = contact.get();

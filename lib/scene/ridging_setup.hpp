@@ -13,8 +13,17 @@
 //     the moving floe at `rigid_slope` from the horizontal (undercut ramp, model.md §7.1: the top front corner at
 //     x_r, the bottom front corner at x_r + t_r / tan(slope)), so incoming ice is driven down and under it;
 //   * side floes (default): two FIXED boxes of thickness h at the same level along the channel, separated from
-//     the deformable floe by the lateral gap (1 cm at lab scale). Periodic boundaries along y are not
-//     implemented (see the closing note of issue 6).
+//     the deformable floe by the lateral gap (1 cm at lab scale);
+//   * or, instead, PERIODIC boundaries along y (periodic_y, the case key `lateral = "periodic"`), the cheaper
+//     alternative that models no more than the scene needs (issue 6): period W = floe width; the floe is a
+//     y-periodic CVT (geometry/floe_tessellation.hpp periodic_y), the cells at the seam are joined by beams to
+//     their neighbours' images at y ± W (bonds/beam.hpp Beam::offset), and contacts pair bodies by minimum image
+//     (contact/broad_phase.hpp set_periodic_y): rubble that crosses y = 0 or y = W meets the ice on the other
+//     side. Positions are never wrapped. There are no side floes; the rigid floe spans y ∈ [−W, 2W] (a margin of
+//     one period each side, so every cell and every piece of rubble that drifts less than W across meets it
+//     directly) and is the one body exempt from images (y-invariant), so each piece meets it exactly once.
+//     Limits: rubble pieces must stay below W/2 across (inflated AABB; the broad phase refuses otherwise), and
+//     the ridge probe's lines see the particles at their unwrapped y.
 // The ridging force F is the x-component of the total contact force on the rigid floe (the only force a fixed
 // body accumulates: gravity, buoyancy and drag act on free bodies only, and no beam touches it).
 #pragma once
@@ -52,7 +61,8 @@ struct RidgingParams {
   double rigid_length = 0.0;      ///< horizontal extent from the top front corner [m]
   double rigid_slope_deg = 30.0;  ///< front-edge slope from the horizontal [deg]
   double initial_gap = 0.0;       ///< gap between the floe's furthest front point and the rigid floe's top corner [m]
-  // Side floes
+  // Lateral boundary: side floes (default) or periodic along y (then side_floes must be false)
+  bool periodic_y = false;        ///< periodic along y with period floe_width (see header)
   bool side_floes = true;
   double side_gap = 0.0;          ///< lateral gap [m]
   double side_width = 0.0;        ///< width of each side floe [m]
