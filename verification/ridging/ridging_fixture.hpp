@@ -5,6 +5,9 @@
 // total sigma_f^2 d/(2E) + sigma_f u_0/2 = sigma_f^2 d / E per unit area (d = mean beam length); bonds/ takes G_f as
 // the TOTAL dissipated energy per unit area, so that is the value given here.
 #pragma once
+#include <memory>
+#include <optional>
+
 #include "integrate/simulation.hpp"
 #include "scene/ridge_probe.hpp"
 #include "scene/ridging_setup.hpp"
@@ -54,6 +57,27 @@ inline integrate::System empty_system(double g = 9.81, double rho_w = 1000.0, do
   sys.environment.water.level = 0.0;
   sys.environment.water.drag_coefficient = cd;
   return sys;
+}
+
+/// A ridging scene built into `sys` and wrapped in a Simulation with dt = dt_safety × the stable-step estimate,
+/// the drag mask hooked to the coupling, and a probe. Heap-held because the probe refers to the scene.
+struct RidgingRun {
+  scene::RidgingScene rs;
+  std::optional<integrate::Simulation> sim;
+  std::optional<scene::RidgeProbe> probe;
+};
+
+inline std::unique_ptr<RidgingRun> start_ridging(const scene::RidgingParams& p, double dt_safety,
+                                                 integrate::System sys = empty_system()) {
+  auto run = std::make_unique<RidgingRun>();
+  run->rs = scene::build_ridging(p, sys);
+  integrate::SimulationParams sp;
+  sp.dt_auto = true;
+  sp.dt_safety = dt_safety;
+  run->sim.emplace(std::move(sys), sp);
+  run->rs.coupling->set_exposed_faces(&run->sim->system().exposed_faces);
+  run->probe.emplace(run->rs);
+  return run;
 }
 
 }  // namespace ridgedem::verify

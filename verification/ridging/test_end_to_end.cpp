@@ -24,14 +24,10 @@ using namespace ridgedem;
 TEST_CASE("small ridging run: force rises, beams break, rubble goes under, keel deepens, ledger closes",
           "[ridging]") {
   const auto p = verify::small_ridging_params(0.2);
-  integrate::System sys = verify::empty_system();
-  scene::RidgingScene rs = scene::build_ridging(p, sys);
-  integrate::SimulationParams sp;
-  sp.dt_auto = true;
-  sp.dt_safety = 0.5;
-  integrate::Simulation sim(std::move(sys), sp);
-  rs.coupling->set_exposed_faces(&sim.system().exposed_faces);
-  scene::RidgeProbe probe(rs);
+  const auto run = verify::start_ridging(p, 0.5);
+  scene::RidgingScene& rs = run->rs;
+  integrate::Simulation& sim = *run->sim;
+  const scene::RidgeProbe& probe = *run->probe;
 
   const EnergyLedger e0 = sim.ledger();
   const double total0 = e0.stored() + e0.dissipated() - e0.work_in;

@@ -61,14 +61,10 @@ struct Trace {
 };
 
 Trace run(const scene::RidgingParams& p, double push) {
-  integrate::System sys = verify::empty_system();
-  auto rs = scene::build_ridging(p, sys);
-  integrate::SimulationParams sp;
-  sp.dt_auto = true;
-  sp.dt_safety = 0.5;
-  integrate::Simulation sim(std::move(sys), sp);
-  rs.coupling->set_exposed_faces(&sim.system().exposed_faces);
-  scene::RidgeProbe probe(rs);
+  const auto run = verify::start_ridging(p, 0.5);
+  const scene::RidgingScene& rs = run->rs;
+  integrate::Simulation& sim = *run->sim;
+  const scene::RidgeProbe& probe = *run->probe;
   Trace tr;
   tr.dt = sim.dt();
   const double t_end = push / p.velocity;
