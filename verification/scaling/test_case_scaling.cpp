@@ -320,3 +320,57 @@ TEST_CASE("OBJ bodies are refused (their vertices would not be scaled)") {
   v.sections["body"][0]["shape"] = std::string("obj");
   CHECK_THROWS_AS(scene::scale_case(v, scene::case_schema(), 4.0), InputError);
 }
+
+TEST_CASE("a [[floe]] case scales from the schema: derived defaults per table, exact for lambda = 4") {
+  // Two floes (the second with its own cell size) and a fixed body; every "auto" of a floe is resolved before
+  // scaling to the bits the case and the scene compute, then scaled like any value.
+  const char* kFloes = R"(
+[run]
+duration = 0.5
+[[floe]]
+length = 2.0
+width = 1.0
+thickness = 0.1
+position = [0.0, 0.0, 0.0]
+velocity = [0.25, 0.0, 0.0]
+E = 27e6
+sigma_f = 10e3
+[[floe]]
+length = 1.0
+width = 1.0
+thickness = 0.2
+cell_size = 0.25
+position = [3.0, 0.0, 0.0]
+E = 54e6
+sigma_f = 20e3
+[[body]]
+shape = "box"
+size = [0.5, 0.5, 1.0]
+position = [5.0, 0.5, 0.0]
+motion = "fixed"
+)";
+  const CaseValues src = read_values(kFloes);
+  CaseValues ref = src;
+  scene::resolve_derived_defaults(ref);
+  const auto scaled = scene::scale_case(src, scene::case_schema(), 4.0);
+  CHECK(check_lambda4(ref, scaled.values) >= 20);
+  const auto& v = scaled.values;
+  // floe[0]: cell_size = "auto" = 1.5 h (0.15 m) -> 0.6 m; G_f = sigma_f² d̄ / E -> ×16; tau_f = sigma_f -> ×4.
+  const scene::CaseSpec spec = io::read_case_text(kFloes, "test", "", {}, "t");
+  CHECK(bits(v.number("floe", "cell_size", 0)) == bits(4.0 * spec.floes[0].floe.tessellation.mean_size));
+  CHECK(bits(v.number("floe", "G_f", 0)) == bits(16.0 * spec.floes[0].floe.material.G_f));
+  CHECK(bits(v.number("floe", "tau_f", 1)) == bits(4.0 * spec.floes[1].floe.material.tau_f));
+  CHECK(v.number("floe", "cell_size", 1) == 1.0);
+  CHECK(v.vector("floe", "velocity", 0)[0] == 0.5);
+  CHECK(v.vector("floe", "position", 1)[0] == 12.0);
+  CHECK(v.integer("floe", "seed", 0) == -1);  // not a physical quantity
+  // contact.stiffness = "auto" = E / d̄ of floe[0], dimension M L^-2 T^-2: unchanged by the scaling.
+  const scene::BuiltScene built = scene::build_scene(spec);
+  REQUIRE(built.interactions.contact);
+  CHECK(bits(v.number("contact", "stiffness")) == bits(built.interactions.contact->params().k_v));
+  // The scaled case builds the same lattice with every beam 4× longer.
+  const scene::BuiltScene built4 = scene::build_scene(io::read_case_text(io::resolved_case_text(v), "s", "", {}, "t"));
+  REQUIRE(built4.interactions.beams->size() == built.interactions.beams->size());
+  for (std::size_t b = 0; b < built.interactions.beams->size(); ++b)
+    REQUIRE(built4.interactions.beams->beam(b).L0 == 4.0 * built.interactions.beams->beam(b).L0);
+}
