@@ -6,6 +6,8 @@
 // removed. The order is deterministic (sorted keys), independent of thread count.
 // History per contact (model.md §4.3): plastic overlap V_p, tangential spring force f_t, A_ref fixed when the
 // contact opens, the narrow-phase OverlapHint, and the contact's energy accounting.
+// Checkpoints: append_to()/read_from() write and read every field of every record (one field list serves both
+// directions), so ContactModel::restore_history() continues bit for bit.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -49,6 +51,12 @@ class ContactHistory {
   std::size_t size() const { return records_.size(); }
   /// Pointer to the record of (i, j) with i < j, or nullptr.
   const ContactRecord* find(std::int32_t i, std::int32_t j) const;
+
+  /// Checkpoint image: appends every record, field by field (host byte order; same build restarts), to `blob`.
+  void append_to(std::vector<std::uint8_t>& blob) const;
+  /// Replaces the records by those stored by append_to() at blob[pos...]; returns the position after them.
+  /// Throws Error on a truncated image or keys that are not sorted and unique.
+  std::size_t read_from(const std::vector<std::uint8_t>& blob, std::size_t pos);
 
  private:
   std::vector<ContactRecord> records_, scratch_;

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "core/error.hpp"
 #include "geometry/overlap.hpp"
@@ -113,6 +114,34 @@ void ContactModel::accumulate(const ForceContext& ctx, ParticleState& s) {
     carrying += r.carrying ? 1 : 0;
   }
   carrying_ = carrying;
+}
+
+std::vector<std::uint8_t> ContactModel::save_history() const {
+  std::vector<std::uint8_t> b;
+  const std::uint64_t counts[2] = {carrying_, narrow_tests_};
+  const double totals[3] = {w_viscous_, w_plastic_, w_friction_};
+  b.resize(sizeof counts + sizeof totals);
+  std::memcpy(b.data(), counts, sizeof counts);
+  std::memcpy(b.data() + sizeof counts, totals, sizeof totals);
+  history_.append_to(b);
+  return b;
+}
+
+void ContactModel::restore_history(const std::vector<std::uint8_t>& blob) {
+  std::uint64_t counts[2];
+  double totals[3];
+  if (blob.size() < sizeof counts + sizeof totals) throw Error("contact: checkpoint history is truncated");
+  std::memcpy(counts, blob.data(), sizeof counts);
+  std::memcpy(totals, blob.data() + sizeof counts, sizeof totals);
+  if (history_.read_from(blob, sizeof counts + sizeof totals) != blob.size())
+    throw Error("contact: checkpoint history has trailing bytes");
+  carrying_ = counts[0];
+  narrow_tests_ = counts[1];
+  w_viscous_ = totals[0];
+  w_plastic_ = totals[1];
+  w_friction_ = totals[2];
+  broad_.invalidate();    // rebuilt from x^n at the next accumulate(), then merged with the restored records
+  gather_start_.clear();  // and the gather lists rebuilt
 }
 
 double ContactModel::stored() const {

@@ -38,6 +38,15 @@ class ContactModel final : public ForceTerm {
   /// Largest sqrt(k_n / m*) over the touching contacts (k_n = law stiffness, e.g. k_V A_c^2/A_ref), with zeta_c;
   /// before any contact: k_V A_ref (potential law, A_c = A_ref) or k_V sqrt(A_min) on the smallest free mass.
   StabilityHint stability(const ParticleState& state) const override;
+  /// Checkpoint: the contact records (V_p, f_t, A_ref, hints, last evaluation, per-contact energies) and the
+  /// cumulative dissipation totals. restore_history() on a freshly built model (same shapes, params, particle
+  /// count) makes the next accumulate() rebuild the broad phase and the gather lists from the current state:
+  /// the new Verlet list may differ from the uninterrupted run's (it is built at x^n instead of an earlier
+  /// x^0), but both are supersets of the touching pairs, the records of every pair that can touch are carried
+  /// over, and a non-touching candidate contributes exact zeros, so forces, positions and energies continue
+  /// bit for bit (verification/contact/test_restart.cpp). Throws Error on a malformed blob.
+  std::vector<std::uint8_t> save_history() const override;
+  void restore_history(const std::vector<std::uint8_t>& blob) override;
 
   const ContactParams& params() const { return params_; }
   BroadPhase& broad_phase() { return broad_; }

@@ -15,6 +15,12 @@
 //   (overlap.hpp), or "centroid" lever (x_c - x). Viscous, plastic and tangential parts act at x_c.
 //   With f_n = 0 (no-tension clamp) the contact exerts nothing; the released elastic energy is booked as
 //   viscous dissipation.
+// Known property of the "exact" elastic torque (verification/contact/test_twist.cpp): for a face-to-face contact
+// twisted about its normal, V has a maximum (a kink, dV/dtheta = -/+ delta a^2/2 for squares of side a) at the
+// aligned position, so tau = -W'(V) dV/dtheta turns the bodies further apart: a negative twist stiffness, with a
+// torque of about f_e delta/2 (delta = V/A_c). It is conservative (the potential decreases) and small (lever
+// delta/2), but nothing elastic resists twist: the centroid lever gives no twist torque at all, and the
+// tangential spring acts at the centroid, which a twist about the normal through it does not move.
 // Energies per step: viscous (f_n - f_e) ddelta/dt dt, plastic, friction. All >= 0 up to round-off.
 // Velocities are the lagged v^{n-1/2} (standard explicit DEM). Allocation-free, thread-safe (const law).
 #pragma once

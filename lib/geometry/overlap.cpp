@@ -153,6 +153,14 @@ RIDGEDEM_SCALAR_LOOPS ClipResult clip_mesh(const ClipMesh& in, const double* s, 
     for (int k = 0; k < m; ++k) any |= code[in.idx[b + k]];
     // A face survives iff it has a vertex strictly inside; faces lying in the plane are replaced by the cap.
     if (!(any & 1u)) continue;
+    if (any == 1u) {  // every vertex strictly inside (the common case): copied whole, no cap edge
+      for (int k = 0; k < m; ++k) out.idx[w + k] = map[in.idx[b + k]];
+      out.fbeg[out.nf] = static_cast<std::uint16_t>(w);
+      out.plane[out.nf] = in.plane[f];
+      out.both[out.nf++] = in.both[f];
+      w += m;
+      continue;
+    }
     const int start = w;
     int first = 0, prev = 0;
     bool first_on = false, prev_on = false;

@@ -8,7 +8,9 @@
 // volume (initial overlaps ~0.1 %; gravity compresses the pile by ~rho g H / k_V ~ 3e-4 of a cell size per
 // layer), and the pile stays compact: kinetic energy < 10 % of m g H (H = box height) — a blow-up or
 // explosion gives O(1) or more. Also (first 50 steps): two runs with 2 threads are bit-identical, and 1 vs 2
-// threads agree to round-off (1e-12 m; the gather order is fixed per particle, so normally bit-identical).
+// threads agree to round-off (1e-12 m; the gather order is fixed per particle, so normally bit-identical). The
+// runs are built from ONE import of the OBJ file: geometry::import_obj_file is not reproducible bit for bit
+// between calls (voronoi_box_scene.hpp), which was the cause of the intermittent same-thread-count difference.
 #include <catch2/catch.hpp>
 #include <omp.h>
 
@@ -54,9 +56,12 @@ TEST_CASE("voronoi box of 512 cells runs stably for 1000 steps", "[contact][voro
 TEST_CASE("same thread count is bit-identical; 1 and 2 threads agree to round-off", "[contact][voronoi][determinism]") {
   std::vector<Vec3> x[3];
   const int threads[3] = {2, 2, 1};
+  // Imported once: the OBJ import is not reproducible bit for bit between calls (voronoi_box_scene.hpp), which
+  // was the cause of the "intermittent same-thread-count difference" of this test.
+  const auto cells = geometry::import_obj_file(kObj);
   for (int t = 0; t < 3; ++t) {
     omp_set_num_threads(threads[t]);
-    auto vb = make_voronoi_box(kObj, voronoi_box_params());
+    auto vb = make_voronoi_box(cells, voronoi_box_params());
     integrate::Simulation sim(std::move(vb.sys), sim_params(1e-4));
     for (int k = 0; k < 50; ++k) sim.step();
     x[t] = sim.system().state.x;
@@ -70,9 +75,9 @@ TEST_CASE("same thread count is bit-identical; 1 and 2 threads agree to round-of
     bit_diff += (x[0][i].array() != x[2][i].array()).any() ? 1 : 0;
     max_diff = std::max(max_diff, (x[0][i] - x[2][i]).norm());
   }
-  // 1 vs 2 threads: the per-particle gather order is fixed, so they are normally bit-identical too; an
-  // intermittent last-bit difference was seen (open: see the contact report); assert round-off agreement
-  // (1e-12 m on coordinates of ~1 m after 50 steps).
+  // 1 vs 2 threads: the per-particle gather order is fixed, so they are bit-identical too (the intermittent
+  // last-bit difference seen before came from re-importing the OBJ per run); the issue asks for round-off
+  // agreement, asserted as 1e-12 m on coordinates of ~1 m after 50 steps, and the count is reported.
   INFO("bodies differing in the last bits (1 vs 2 threads): " << bit_diff << ", max |dx| = " << max_diff);
   CHECK(max_diff <= 1e-12);
 }

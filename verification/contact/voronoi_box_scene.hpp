@@ -28,10 +28,13 @@ inline contact::ContactParams voronoi_box_params() {
   return p;
 }
 
-inline VoronoiBox make_voronoi_box(const std::string& obj_path, const contact::ContactParams& p) {
+/// The scene from already imported cells. NOTE: geometry::import_obj_file is not reproducible bit for bit from
+/// call to call within one process (CGAL's hull order and, for cells with coplanar points, its triangulation
+/// vary; in voronoi-box-512 cell 198 comes out with permuted faces and normals differing by 1e-15..1e-12), so a
+/// determinism test must import once and build every run from the same bodies.
+inline VoronoiBox make_voronoi_box(const std::vector<geometry::ImportedBody>& bodies, const contact::ContactParams& p) {
   VoronoiBox vb;
   vb.sys.environment.gravity = Vec3(0, 0, -9.81);
-  const auto bodies = geometry::import_obj_file(obj_path);
   geometry::Aabb box;
   for (const auto& b : bodies) {
     add_body(vb.sys, b.shape, 2600.0, Motion::free);
@@ -54,6 +57,10 @@ inline VoronoiBox make_voronoi_box(const std::string& obj_path, const contact::C
     }
   vb.contact = add_contact(vb.sys, p);
   return vb;
+}
+
+inline VoronoiBox make_voronoi_box(const std::string& obj_path, const contact::ContactParams& p) {
+  return make_voronoi_box(geometry::import_obj_file(obj_path), p);
 }
 
 }  // namespace ridgedem::verify
