@@ -310,6 +310,7 @@ ImportedBody build_body(const RawObject& obj, const std::vector<Vec3>& verts, co
   std::vector<int> face_group(faces.size(), -1);
   std::vector<Vec3> pn;
   std::vector<double> pd;
+  std::vector<int> first_member;  // per group: smallest input face it absorbed (INT_MAX: none)
   const double coplanar = opt.coplanar_rel * D;
   for (int seed : order) {
     if (group[seed] >= 0) continue;
@@ -365,8 +366,10 @@ ImportedBody build_body(const RawObject& obj, const std::vector<Vec3>& verts, co
     if (members.empty()) {  // no input face maps onto this group: fall back to the hull triangles
       pn.push_back(n0);
       pd.push_back(n0.dot(moment / area));
+      first_member.push_back(std::numeric_limits<int>::max());
       continue;
     }
+    first_member.push_back(*std::min_element(members.begin(), members.end()));
     const Vec3 n = newell.normalized();
     double dsum = 0.0;
     int cnt = 0;
@@ -377,6 +380,28 @@ ImportedBody build_body(const RawObject& obj, const std::vector<Vec3>& verts, co
       }
     pn.push_back(n);
     pd.push_back(dsum / cnt);
+  }
+
+  // Canonical plane order. CGAL's hull returns its triangles in an order (and, for coplanar points, a
+  // triangulation) that differs from call to call, so the region growing above meets the groups in a varying
+  // order. The planes of groups with input faces come from those faces alone (Newell), so ordering the groups by
+  // their smallest input face (then by normal, for hull-only groups) makes the rebuild below, and with it every
+  // vertex, face and round-off of the imported shape, the same on every call.
+  {
+    std::vector<int> perm(pn.size());
+    std::iota(perm.begin(), perm.end(), 0);
+    std::sort(perm.begin(), perm.end(), [&](int a, int b) {
+      if (first_member[a] != first_member[b]) return first_member[a] < first_member[b];
+      return std::lexicographical_compare(pn[a].data(), pn[a].data() + 3, pn[b].data(), pn[b].data() + 3);
+    });
+    std::vector<Vec3> pn2;
+    std::vector<double> pd2;
+    for (int g : perm) {
+      pn2.push_back(pn[g]);
+      pd2.push_back(pd[g]);
+    }
+    pn.swap(pn2);
+    pd.swap(pd2);
   }
 
   // 5. Exact rebuild as the intersection of the face half-spaces; drop slivers and repeat.

@@ -20,6 +20,10 @@
 //     defect: open surface, non-convex (L-shaped prism, dented cube), missing vertex index, over capacity (a
 //     40-gon prism), zero volume; and
 //     OBJ syntax variants (v/vt/vn, negative indices, global indices across objects) parse to the same cube.
+//  4. Import is deterministic: importing the same file again in the same process gives every body bit for bit
+//     (vertices, face loops, normals, offsets). CGAL's hull returns its triangles in a varying order (and a
+//     varying triangulation of coplanar points), which before the canonical plane order of obj_import.cpp made
+//     some cells of voronoi-box-512 differ by 1e-15–1e-12 between calls — and same-seed runs of a scene differ.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <sstream>
@@ -250,4 +254,27 @@ TEST_CASE("unrepairable inputs are refused with the object named", "[geometry][o
     CHECK(m.find("'flat' (line 1)") != std::string::npos);
     CHECK(m.find("zero volume") != std::string::npos);
   }
+}
+
+TEST_CASE("importing the same file twice gives every body bit for bit", "[geometry][obj]") {
+  const auto a = import_obj_file(kBench + "voronoi-box-512.obj");
+  std::size_t differing = 0;
+  for (int pass = 0; pass < 3; ++pass) {
+    const auto b = import_obj_file(kBench + "voronoi-box-512.obj");
+    REQUIRE(b.size() == a.size());
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      const ConvexPolyhedron& p = a[k].shape;
+      const ConvexPolyhedron& q = b[k].shape;
+      bool same = p.num_vertices() == q.num_vertices() && p.num_faces() == q.num_faces();
+      for (int i = 0; same && i < p.num_vertices(); ++i) same = p.vertex(i) == q.vertex(i);
+      for (int f = 0; same && f < p.num_faces(); ++f) {
+        same = p.normal(f) == q.normal(f) && p.plane_distance(f, Vec3::Zero()) == q.plane_distance(f, Vec3::Zero()) &&
+               p.face_size(f) == q.face_size(f);
+        for (int m = 0; same && m < p.face_size(f); ++m) same = p.face_vertex(f, m) == q.face_vertex(f, m);
+      }
+      differing += !same;
+    }
+  }
+  INFO(differing << " body imports differ from the first import");
+  CHECK(differing == 0);
 }
