@@ -9,8 +9,10 @@
 // layer), and the pile stays compact: kinetic energy < 10 % of m g H (H = box height) — a blow-up or
 // explosion gives O(1) or more. Also (first 50 steps): two runs with 2 threads are bit-identical, and 1 vs 2
 // threads agree to round-off (1e-12 m; the gather order is fixed per particle, so normally bit-identical). The
-// runs are built from ONE import of the OBJ file: geometry::import_obj_file is not reproducible bit for bit
-// between calls (voronoi_box_scene.hpp), which was the cause of the intermittent same-thread-count difference.
+// runs are built from ONE import of the OBJ file; the import was not reproducible bit for bit between calls
+// (CGAL's hull order), which was the cause of the intermittent same-thread-count difference; it now is
+// (obj_import.cpp, asserted in test_obj_import), and the single import keeps this test about contact alone.
+// The same scene for 5000 steps: test_voronoi_box_long.cpp (label long).
 #include <catch2/catch.hpp>
 #include <omp.h>
 
@@ -56,8 +58,7 @@ TEST_CASE("voronoi box of 512 cells runs stably for 1000 steps", "[contact][voro
 TEST_CASE("same thread count is bit-identical; 1 and 2 threads agree to round-off", "[contact][voronoi][determinism]") {
   std::vector<Vec3> x[3];
   const int threads[3] = {2, 2, 1};
-  // Imported once: the OBJ import is not reproducible bit for bit between calls (voronoi_box_scene.hpp), which
-  // was the cause of the "intermittent same-thread-count difference" of this test.
+  // Imported once (see the header): the runs differ only in their thread count.
   const auto cells = geometry::import_obj_file(kObj);
   for (int t = 0; t < 3; ++t) {
     omp_set_num_threads(threads[t]);

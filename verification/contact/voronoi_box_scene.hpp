@@ -28,10 +28,10 @@ inline contact::ContactParams voronoi_box_params() {
   return p;
 }
 
-/// The scene from already imported cells. NOTE: geometry::import_obj_file is not reproducible bit for bit from
-/// call to call within one process (CGAL's hull order and, for cells with coplanar points, its triangulation
-/// vary; in voronoi-box-512 cell 198 comes out with permuted faces and normals differing by 1e-15..1e-12), so a
-/// determinism test must import once and build every run from the same bodies.
+/// The scene from already imported cells (import once, build several runs). geometry::import_obj_file was not
+/// reproducible bit for bit from call to call (CGAL's hull order varied; cell 198 of voronoi-box-512 came out
+/// with permuted faces and normals differing by 1e-15..1e-12); it now orders the face planes canonically and
+/// is (test_obj_import), but a determinism test still builds its runs from the same bodies.
 inline VoronoiBox make_voronoi_box(const std::vector<geometry::ImportedBody>& bodies, const contact::ContactParams& p) {
   VoronoiBox vb;
   vb.sys.environment.gravity = Vec3(0, 0, -9.81);
