@@ -306,7 +306,8 @@ bool overlap(const ConvexPolyhedron& a, const ConvexPolyhedron& b, Overlap& out,
   const double eps = kOnPlaneUlps * std::numeric_limits<double>::epsilon() * (size + mag);
   const Vec3 o = detail::exact_shift_origin(0.5 * (suma / nva + sumb / nvb), mag);
 
-  // 3. Working mesh = A in the local frame (also as coordinate columns for the distance table).
+  // 3. Working mesh = A in the local frame (also as coordinate columns for the distance table). Its face
+  // loops are copied only once the distance table has found no separating plane (step 5).
   ClipMesh m0, m1;
   alignas(16) std::array<double, ConvexPolyhedron::kMaxVertices> ax, ay, az;
   m0.nv = nva;
@@ -316,17 +317,7 @@ bool overlap(const ConvexPolyhedron& a, const ConvexPolyhedron& b, Overlap& out,
     ay[i] = m0.v[i].y();
     az[i] = m0.v[i].z();
   }
-  {
-    int w = 0;
-    for (int f = 0; f < nfa; ++f) {
-      m0.fbeg[f] = static_cast<std::uint16_t>(w);
-      m0.plane[f] = static_cast<std::uint8_t>(f);
-      m0.both[f] = 0;
-      for (int k = 0; k < a.face_size(f); ++k) m0.idx[w++] = static_cast<std::uint8_t>(a.face_vertex(f, k));
-    }
-    m0.nf = nfa;
-    m0.fbeg[nfa] = static_cast<std::uint16_t>(w);
-  }
+  for (int f = 0; f < nfa; ++f) m0.both[f] = 0;
 
   // 4. B's planes in the local frame, distance table against A's vertices, separation and coplanarity.
   std::array<Vec3, kMaxPlanes> nrm;  // every face plane of the pair: A's, then B's
@@ -376,7 +367,7 @@ bool overlap(const ConvexPolyhedron& a, const ConvexPolyhedron& b, Overlap& out,
         for (int f = 0; f < nfa; ++f) {
           if (m0.both[f] || nrm[f].dot(n) <= 0.0) continue;
           bool all_on = true;
-          for (int k = m0.fbeg[f]; k < m0.fbeg[f + 1] && all_on; ++k) all_on = std::abs(s[m0.idx[k]]) <= eps;
+          for (int k = 0; k < a.face_size(f) && all_on; ++k) all_on = std::abs(s[a.face_vertex(f, k)]) <= eps;
           if (all_on) m0.both[f] = 1;
         }
       }
@@ -392,6 +383,16 @@ bool overlap(const ConvexPolyhedron& a, const ConvexPolyhedron& b, Overlap& out,
   }
 
   // 5. Clip, deepest plane first (its distances are already in the table).
+  {
+    int w = 0;
+    for (int f = 0; f < nfa; ++f) {
+      m0.fbeg[f] = static_cast<std::uint16_t>(w);
+      m0.plane[f] = static_cast<std::uint8_t>(f);
+      for (int k = 0; k < a.face_size(f); ++k) m0.idx[w++] = static_cast<std::uint8_t>(a.face_vertex(f, k));
+    }
+    m0.nf = nfa;
+    m0.fbeg[nfa] = static_cast<std::uint16_t>(w);
+  }
   ClipMesh* cur = &m0;
   if (ncut > 0) {
     std::swap(cut_plane[0], cut_plane[best]);
