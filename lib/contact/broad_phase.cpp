@@ -10,6 +10,22 @@
 
 namespace ridgedem::contact {
 
+namespace {
+/// Counting sort of (cell, body) memberships into CSR (start: ncells + 1 offsets, items: body ids per cell, in
+/// `bodies` order). visit(k, emit) must call emit(c) for every cell c that body k covers, the same way each time.
+template <class Visit>
+void fill_cells(std::size_t ncells, const std::vector<std::int32_t>& bodies, const Visit& visit,
+                std::vector<std::int32_t>& start, std::vector<std::int32_t>& items) {
+  start.assign(ncells + 1, 0);
+  for (std::int32_t k : bodies) visit(k, [&](std::size_t c) { ++start[c + 1]; });
+  for (std::size_t c = 0; c < ncells; ++c) start[c + 1] += start[c];
+  items.resize(start[ncells]);
+  for (std::int32_t k : bodies) visit(k, [&](std::size_t c) { items[start[c]++] = k; });
+  for (std::size_t c = ncells; c > 0; --c) start[c] = start[c - 1];  // restore the starts advanced while filling
+  start[0] = 0;
+}
+}  // namespace
+
 BroadPhase::BroadPhase(double skin, double large_body_factor) : skin_(skin), large_factor_(large_body_factor) {}
 
 void BroadPhase::set_exclusion(Exclusion predicate) {
@@ -139,30 +155,18 @@ void BroadPhase::rebuild(const ParticleState& s, const geometry::PosedShapes& sh
       return (static_cast<std::size_t>(cz) * nd[1] + cy) * nd[0] + cx;
     };
     // Counting sort of (cell, body) memberships into CSR.
-    cell_start_.assign(ncells + 1, 0);
-    for (int pass = 0; pass < 2; ++pass) {
-      if (pass == 1) {
-        for (std::size_t c = 0; c < ncells; ++c) cell_start_[c + 1] += cell_start_[c];
-        cell_items_.resize(cell_start_[ncells]);
-      }
-      for (std::int32_t k : small_) {
-        const auto& b = box_[k];
-        const int x0 = coord(b.lo.x(), 0), x1 = coord(b.hi.x(), 0);
-        const int y0 = coord(b.lo.y(), 1), y1 = coord(b.hi.y(), 1);
-        const int z0 = coord(b.lo.z(), 2), z1 = coord(b.hi.z(), 2);
-        for (int cz = z0; cz <= z1; ++cz)
-          for (int cy = y0; cy <= y1; ++cy)
-            for (int cx = x0; cx <= x1; ++cx) {
-              const std::size_t c = cell_id(cx, cy, cz);
-              if (pass == 0) ++cell_start_[c + 1];
-              else cell_items_[cell_start_[c]++] = k;
-            }
-      }
-      if (pass == 1) {  // restore starts (they were advanced while filling)
-        for (std::size_t c = ncells; c > 0; --c) cell_start_[c] = cell_start_[c - 1];
-        cell_start_[0] = 0;
-      }
-    }
+    fill_cells(
+        ncells, small_,
+        [&](std::int32_t k, const auto& emit) {
+          const auto& b = box_[k];
+          const int x0 = coord(b.lo.x(), 0), x1 = coord(b.hi.x(), 0);
+          const int y0 = coord(b.lo.y(), 1), y1 = coord(b.hi.y(), 1);
+          const int z0 = coord(b.lo.z(), 2), z1 = coord(b.hi.z(), 2);
+          for (int cz = z0; cz <= z1; ++cz)
+            for (int cy = y0; cy <= y1; ++cy)
+              for (int cx = x0; cx <= x1; ++cx) emit(cell_id(cx, cy, cz));
+        },
+        cell_start_, cell_items_);
 #pragma omp parallel if (small_.size() > 256)
     {
       auto& out = thread_pairs_[omp_get_thread_num()];
@@ -330,34 +334,22 @@ void BroadPhase::rebuild_periodic(const ParticleState& s) {
     auto cell_id = [&](int cx, std::int64_t cy, int cz) {
       return (static_cast<std::size_t>(cz) * nd[1] + static_cast<std::size_t>(cy)) * nd[0] + cx;
     };
-    cell_start_.assign(ncells + 1, 0);
-    for (int pass = 0; pass < 2; ++pass) {
-      if (pass == 1) {
-        for (std::size_t c = 0; c < ncells; ++c) cell_start_[c + 1] += cell_start_[c];
-        cell_items_.resize(cell_start_[ncells]);
-      }
-      for (std::int32_t k : small_) {
-        const auto& b = box_[k];
-        const int x0 = coord(b.lo.x(), 0), x1 = coord(b.hi.x(), 0);
-        const int z0 = coord(b.lo.z(), 2), z1 = coord(b.hi.z(), 2);
-        std::int64_t y0 = ylo_cell_[k], y1 = yhi_cell_[k];
-        if (y1 - y0 + 1 >= ny) {  // the range wraps onto itself: every y cell once
-          y0 = 0;
-          y1 = ny - 1;
-        }
-        for (int cz = z0; cz <= z1; ++cz)
-          for (std::int64_t yy = y0; yy <= y1; ++yy)
-            for (int cx = x0; cx <= x1; ++cx) {
-              const std::size_t c = cell_id(cx, floor_mod(yy, ny), cz);
-              if (pass == 0) ++cell_start_[c + 1];
-              else cell_items_[cell_start_[c]++] = k;
-            }
-      }
-      if (pass == 1) {
-        for (std::size_t c = ncells; c > 0; --c) cell_start_[c] = cell_start_[c - 1];
-        cell_start_[0] = 0;
-      }
-    }
+    fill_cells(
+        ncells, small_,
+        [&](std::int32_t k, const auto& emit) {
+          const auto& b = box_[k];
+          const int x0 = coord(b.lo.x(), 0), x1 = coord(b.hi.x(), 0);
+          const int z0 = coord(b.lo.z(), 2), z1 = coord(b.hi.z(), 2);
+          std::int64_t y0 = ylo_cell_[k], y1 = yhi_cell_[k];
+          if (y1 - y0 + 1 >= ny) {  // the range wraps onto itself: every y cell once
+            y0 = 0;
+            y1 = ny - 1;
+          }
+          for (int cz = z0; cz <= z1; ++cz)
+            for (std::int64_t yy = y0; yy <= y1; ++yy)
+              for (int cx = x0; cx <= x1; ++cx) emit(cell_id(cx, floor_mod(yy, ny), cz));
+        },
+        cell_start_, cell_items_);
 #pragma omp parallel if (small_.size() > 256)
     {
       auto& out = thread_shifted_[omp_get_thread_num()];
