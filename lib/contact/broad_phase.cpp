@@ -13,6 +13,49 @@ namespace ridgedem::contact {
 namespace {
 /// Counting sort of (cell, body) memberships into CSR (start: ncells + 1 offsets, items: body ids per cell, in
 /// `bodies` order). visit(k, emit) must call emit(c) for every cell c that body k covers, the same way each time.
+/// Median of the bodies' inflated extents (the "large body" threshold is a multiple of it); `scratch` keeps its
+/// capacity across rebuilds.
+double median_extent(const std::vector<double>& extent, std::vector<double>& scratch) {
+  if (extent.empty()) return 0.0;
+  scratch.assign(extent.begin(), extent.end());
+  std::nth_element(scratch.begin(), scratch.begin() + scratch.size() / 2, scratch.end());
+  return scratch[scratch.size() / 2];
+}
+
+/// The uniform grid over the small bodies: their bounding box, a cell edge starting at their largest extent (so a
+/// body covers at most 2 cells per axis) and enlarged by 1.26 until there are at most ~4 cells per body. With a
+/// period > 0 the y axis has whole cells per period instead of covering the bounding box.
+struct Grid {
+  Vec3 lo, hi;
+  double cell = 0.0;
+  Eigen::Array3i nd;
+};
+Grid small_body_grid(const std::vector<std::int32_t>& small, const std::vector<geometry::Aabb>& box,
+                     const std::vector<double>& extent, double period) {
+  Grid g;
+  g.lo = Vec3::Constant(std::numeric_limits<double>::infinity());
+  g.hi = -g.lo;
+  for (std::int32_t k : small) {
+    g.lo = g.lo.cwiseMin(box[k].lo);
+    g.hi = g.hi.cwiseMax(box[k].hi);
+    g.cell = std::max(g.cell, extent[k]);
+  }
+  g.cell = std::max(g.cell, 1e-12 * std::max(1.0, (g.hi - g.lo).maxCoeff()));
+  auto dims = [&](double c) {
+    Eigen::Array3i d;
+    for (int a = 0; a < 3; ++a) d[a] = std::max(1, static_cast<int>(std::floor((g.hi[a] - g.lo[a]) / c)) + 1);
+    if (period > 0.0) d[1] = std::max(1, static_cast<int>(std::floor(period / c)));  // y: whole cells per period
+    return d;
+  };
+  g.nd = dims(g.cell);
+  const double max_cells = 4.0 * static_cast<double>(small.size()) + 64.0;
+  while (static_cast<double>(g.nd[0]) * g.nd[1] * g.nd[2] > max_cells) {
+    g.cell *= 1.26;
+    g.nd = dims(g.cell);
+  }
+  return g;
+}
+
 template <class Visit>
 void fill_cells(std::size_t ncells, const std::vector<std::int32_t>& bodies, const Visit& visit,
                 std::vector<std::int32_t>& start, std::vector<std::int32_t>& items) {
@@ -108,44 +151,23 @@ void BroadPhase::rebuild(const ParticleState& s, const geometry::PosedShapes& sh
   // Large bodies: extent > factor x median extent.
   small_.clear();
   large_.clear();
-  double median = 0.0;
-  if (n > 0) {
-    std::vector<double> e(extent_.begin(), extent_.end());
-    std::nth_element(e.begin(), e.begin() + e.size() / 2, e.end());
-    median = e[e.size() / 2];
-  }
+  const double median = median_extent(extent_, median_scratch_);
   for (std::int32_t k = 0; k < n; ++k) {
     const bool finite = std::isfinite(extent_[k]);
     if (!finite || extent_[k] > large_factor_ * median) large_.push_back(k);
     else small_.push_back(k);
   }
 
-  // Grid over the small bodies.
-  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity());
-  Vec3 hi = -lo;
-  double cell = 0.0;
-  for (std::int32_t k : small_) {
-    lo = lo.cwiseMin(box_[k].lo);
-    hi = hi.cwiseMax(box_[k].hi);
-    cell = std::max(cell, extent_[k]);
-  }
   const int nthreads = omp_get_max_threads();
   thread_pairs_.resize(nthreads);
   for (auto& t : thread_pairs_) t.clear();
 
   if (!small_.empty()) {
-    cell = std::max(cell, 1e-12 * std::max(1.0, (hi - lo).maxCoeff()));
-    auto dims = [&](double c) {
-      Eigen::Array3i d;
-      for (int a = 0; a < 3; ++a) d[a] = std::max(1, static_cast<int>(std::floor((hi[a] - lo[a]) / c)) + 1);
-      return d;
-    };
-    Eigen::Array3i nd = dims(cell);
-    const double max_cells = 4.0 * static_cast<double>(small_.size()) + 64.0;
-    while (static_cast<double>(nd[0]) * nd[1] * nd[2] > max_cells) {
-      cell *= 1.26;
-      nd = dims(cell);
-    }
+    // Grid over the small bodies.
+    const Grid grid = small_body_grid(small_, box_, extent_, 0.0);
+    const Vec3& lo = grid.lo;
+    const double cell = grid.cell;
+    const Eigen::Array3i& nd = grid.nd;
     const double inv = 1.0 / cell;
     auto coord = [&](double v, int a) {
       return std::clamp(static_cast<int>(std::floor((v - lo[a]) * inv)), 0, nd[a] - 1);
@@ -249,12 +271,7 @@ void BroadPhase::rebuild_periodic(const ParticleState& s) {
   // Classification: y-invariant bodies are always "large" (tested at shift 0 against everything).
   small_.clear();
   large_.clear();
-  double median = 0.0;
-  if (n > 0) {
-    std::vector<double> e(extent_.begin(), extent_.end());
-    std::nth_element(e.begin(), e.begin() + e.size() / 2, e.end());
-    median = e[e.size() / 2];
-  }
+  const double median = median_extent(extent_, median_scratch_);
   for (std::int32_t k = 0; k < n; ++k) {
     if (invariant(k)) {
       large_.push_back(k);
@@ -299,27 +316,10 @@ void BroadPhase::rebuild_periodic(const ParticleState& s) {
   for (auto& t : thread_shifted_) t.clear();
 
   if (!small_.empty()) {
-    Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity());
-    Vec3 hi = -lo;
-    double cell = 0.0;
-    for (std::int32_t k : small_) {
-      lo = lo.cwiseMin(box_[k].lo);
-      hi = hi.cwiseMax(box_[k].hi);
-      cell = std::max(cell, extent_[k]);
-    }
-    cell = std::max(cell, 1e-12 * std::max(1.0, (hi - lo).maxCoeff()));
-    auto dims = [&](double c) {
-      Eigen::Array3i d;
-      for (int a = 0; a < 3; ++a) d[a] = std::max(1, static_cast<int>(std::floor((hi[a] - lo[a]) / c)) + 1);
-      d[1] = std::max(1, static_cast<int>(std::floor(W / c)));  // y: whole cells per period
-      return d;
-    };
-    Eigen::Array3i nd = dims(cell);
-    const double max_cells = 4.0 * static_cast<double>(small_.size()) + 64.0;
-    while (static_cast<double>(nd[0]) * nd[1] * nd[2] > max_cells) {
-      cell *= 1.26;
-      nd = dims(cell);
-    }
+    const Grid grid = small_body_grid(small_, box_, extent_, W);
+    const Vec3& lo = grid.lo;
+    const double cell = grid.cell;
+    const Eigen::Array3i& nd = grid.nd;
     const double inv = 1.0 / cell;
     const double cell_y = W / nd[1], inv_y = 1.0 / cell_y, pad = 1e-9 * W;
     const std::int64_t ny = nd[1];

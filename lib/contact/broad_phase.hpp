@@ -109,7 +109,7 @@ class BroadPhase {
   // Scratch (capacity reused across rebuilds):
   std::vector<geometry::Aabb> box_;
   std::vector<std::int32_t> small_, large_, cell_start_, cell_items_;
-  std::vector<double> extent_;
+  std::vector<double> extent_, median_scratch_;
   std::vector<std::vector<std::uint64_t>> thread_pairs_;
 };
 

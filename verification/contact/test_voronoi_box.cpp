@@ -31,9 +31,7 @@ TEST_CASE("voronoi box of 512 cells runs stably for 1000 steps", "[contact][voro
   auto* cm = vb.contact;
   const std::size_t n = vb.cells;
   integrate::Simulation sim(std::move(vb.sys), sim_params(1e-4));
-  double mass = 0, vmin = 1e9;
-  for (std::size_t i = 0; i < n; ++i) mass += sim.system().state.mass[i];
-  for (std::size_t i = 0; i < n; ++i) vmin = std::min(vmin, sim.system().state.mass[i] / 2600.0);
+  const auto [mass, vmin] = pile_scales(sim.system().state, n);
   std::size_t carrying = 0;
   for (int k = 0; k < 1000; ++k) {
     sim.step();

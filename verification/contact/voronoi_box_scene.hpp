@@ -63,4 +63,17 @@ inline VoronoiBox make_voronoi_box(const std::string& obj_path, const contact::C
   return make_voronoi_box(geometry::import_obj_file(obj_path), p);
 }
 
+/// Total mass of the first n bodies (the cells) and the smallest cell volume (density 2600 kg/m^3 of the scene).
+struct PileScales {
+  double mass = 0.0, v_min = 1e9;
+};
+inline PileScales pile_scales(const ParticleState& s, std::size_t n) {
+  PileScales p;
+  for (std::size_t i = 0; i < n; ++i) {
+    p.mass += s.mass[i];
+    p.v_min = std::min(p.v_min, s.mass[i] / 2600.0);
+  }
+  return p;
+}
+
 }  // namespace ridgedem::verify
