@@ -205,6 +205,11 @@ CaseSpec case_spec_from_values(CaseValues values, std::string base_dir, std::str
       auto& t = f.tessellation;
       t.length = v.number("floe", "length", i);
       t.width = v.number("floe", "width", i);
+      for (const auto& [key, extent] : {std::pair<const char*, double>{"length", t.length}, {"width", t.width}})
+        if (extent < cell)
+          throw InputError(schema.display_path("floe", i, key), format_number(extent),
+                           "must be at least the cell size (" + format_number(cell) +
+                               " m): a floe narrower than one Voronoi cell has no meaningful lattice");
       t.z_bottom = -draft_ratio * f.density * h;
       t.z_top = t.z_bottom + h;
       t.mean_size = cell;

@@ -24,7 +24,8 @@
 //      n_broken of /series and the number of "broken" events in /failures. The floe breaks against the pier
 //      (n_broken > 0): the test fails if the contact or the failure pipeline is not wired for [[floe]] cases.
 //  (5) Bad input names the key: floes with different beam models or damping ratios, [[floe]] beside [ridging],
-//      contact.stiffness = "auto" with bodies only, a floe denser than the water, an unknown floe key.
+//      contact.stiffness = "auto" with bodies only, a floe denser than the water, an unknown floe key, a floe
+//      narrower than one cell.
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
@@ -220,6 +221,9 @@ sigma_f = 10e3
   CHECK(key_of_error(two + "softening = \"brittle\"\n") == "floe[1].softening");
   CHECK(key_of_error(floe_case("density = 1000.0")) == "floe[0].density");
   CHECK(key_of_error(floe_case("lenght = 1.0")) == "floe[0].lenght");
+  std::string wide_cells = floe_case("");
+  wide_cells.replace(wide_cells.find("cell_size = 0.15"), 16, "cell_size = 0.90");
+  CHECK(key_of_error(wide_cells) == "floe[0].width");  // width 0.8 m < one cell of 0.9 m
   CHECK(key_of_error(floe_case("", "[ridging]\nh = 0.1\nfloe_length = 2.0\nfloe_width = 1.0\nvelocity = 0.1\n"
                                    "rigid_length = 2.0\nside_gap = 0.01\n[ice]\nE = 27e6\nsigma_f = 10e3\n")) == "floe");
   const std::string bodies_only = R"(
