@@ -59,7 +59,7 @@ template <class Io, class Rec>
 void fields(Io&& io, Rec& r) {
   io(r.key);
   io(r.hint.separating_face);
-  io(r.hint.flags);
+  io(r.hint.first_cut);
   io(r.touching);
   io(r.v_p);
   io(r.a_ref);

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <vector>
 
 #include "core/error.hpp"
 
@@ -77,7 +78,104 @@ ConvexPolyhedron ConvexPolyhedron::from_faces(std::span<const Vec3> vertices,
                             " is shared by " + std::to_string(fwd + rev) + " face sides, expected 2)");
     }
   }
+  p.build_graph(name);
   return p;
+}
+
+// Each face loop … p → v → q … (counter-clockwise from outside) puts face f between q and p around v, q first
+// (VertexGraph convention: around v, counter-clockwise, face[j] lies between nbr[j] and nbr[j+1]). Chaining
+// these corners orders v's neighbours u_0 … u_{d−1} with faces f_0 … f_{d−1} (f_j between u_j and u_{j+1}).
+// A vertex of degree d > 3 becomes the chain c_1 … c_{d−2}:
+//   c_1 = (u_0, u_1, c_2) with faces (f_0, f_1, f_{d−1}),
+//   c_k = (c_{k−1}, u_k, c_{k+1}) with faces (f_{k−1}, f_k, f_{d−1}) for 1 < k < d − 2,
+//   c_{d−2} = (c_{d−3}, u_{d−2}, u_{d−1}) with faces (f_{d−3}, f_{d−2}, f_{d−1}),
+// whose zero-length edges lie between f_k and f_{d−1}. A neighbour u is then the graph vertex of u that owns
+// the edge back to v.
+void ConvexPolyhedron::build_graph(const std::string& name) {
+  const int nv = n_vertices_;
+  std::vector<std::vector<std::array<int, 3>>> corners(nv);  // per vertex: (q, p, f)
+  for (int f = 0; f < n_faces_; ++f) {
+    const int m = face_size(f);
+    for (int k = 0; k < m; ++k)
+      corners[face_vertex(f, k)].push_back(
+          {face_vertex(f, (k + 1) % m), face_vertex(f, (k + m - 1) % m), f});
+  }
+  std::vector<int> owner(static_cast<std::size_t>(nv) * nv, -1);  // owner[v·nv + u]: graph vertex of v on edge v–u
+  std::vector<std::array<int, 3>> gn, gf;                         // neighbours as polyhedron vertices for now
+  std::vector<int> gv;
+  for (int v = 0; v < nv; ++v) {
+    const auto& c = corners[v];
+    const int d = static_cast<int>(c.size());
+    if (d < 3) throw GeometryError(name + ": vertex " + std::to_string(v) + " lies on fewer than 3 faces");
+    std::vector<int> u(d), fu(d);
+    std::vector<bool> used(d, false);
+    u[0] = c[0][0];
+    fu[0] = c[0][2];
+    int next = c[0][1];
+    used[0] = true;
+    for (int j = 1; j < d; ++j) {
+      int found = -1;
+      for (int k = 0; k < d && found < 0; ++k)
+        if (!used[k] && c[k][0] == next) found = k;
+      if (found < 0) throw GeometryError(name + ": the faces around vertex " + std::to_string(v) + " do not close");
+      used[found] = true;
+      u[j] = c[found][0];
+      fu[j] = c[found][2];
+      next = c[found][1];
+    }
+    if (next != u[0]) throw GeometryError(name + ": the faces around vertex " + std::to_string(v) + " do not close");
+    const int base = static_cast<int>(gn.size());
+    if (d == 3) {
+      gn.push_back({u[0], u[1], u[2]});
+      gf.push_back({fu[0], fu[1], fu[2]});
+      gv.push_back(v);
+      for (int j = 0; j < 3; ++j) owner[v * nv + u[j]] = base;
+      continue;
+    }
+    // Chain members refer to each other as −1 − (graph index).
+    for (int k = 1; k <= d - 2; ++k) {
+      std::array<int, 3> nb, fc;
+      if (k == 1) {
+        nb = {u[0], u[1], -1 - (base + 1)};
+        fc = {fu[0], fu[1], fu[d - 1]};
+        owner[v * nv + u[0]] = owner[v * nv + u[1]] = base;
+      } else if (k == d - 2) {
+        nb = {-1 - (base + k - 2), u[d - 2], u[d - 1]};
+        fc = {fu[d - 3], fu[d - 2], fu[d - 1]};
+        owner[v * nv + u[d - 2]] = owner[v * nv + u[d - 1]] = base + k - 1;
+      } else {
+        nb = {-1 - (base + k - 2), u[k], -1 - (base + k)};
+        fc = {fu[k - 1], fu[k], fu[d - 1]};
+        owner[v * nv + u[k]] = base + k - 1;
+      }
+      gn.push_back(nb);
+      gf.push_back(fc);
+      gv.push_back(v);
+    }
+  }
+  const int n = static_cast<int>(gn.size());
+  if (n != 2 * n_faces_ - 4 || n > VertexGraph::kMax)
+    throw GeometryError(name + ": surface graph has " + std::to_string(n) + " simple vertices, expected 2F - 4 = " +
+                        std::to_string(2 * n_faces_ - 4) + " (not a closed polyhedron of genus 0)");
+  graph_ = VertexGraph{};
+  graph_.n = n;
+  for (int i = 0; i < n; ++i) {
+    graph_.vertex[i] = static_cast<std::uint8_t>(gv[i]);
+    for (int j = 0; j < 3; ++j) {
+      int t = gn[i][j];
+      t = t < 0 ? -1 - t : owner[t * nv + gv[i]];
+      if (t < 0) throw GeometryError(name + ": inconsistent edge at vertex " + std::to_string(gv[i]));
+      graph_.nbr[i][j] = static_cast<std::uint8_t>(t);
+      graph_.face[i][j] = static_cast<std::uint8_t>(gf[i][j]);
+    }
+  }
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < 3; ++j) {
+      const auto& m = graph_.nbr[graph_.nbr[i][j]];
+      const int r = m[0] == i ? 0 : (m[1] == i ? 1 : (m[2] == i ? 2 : -1));
+      if (r < 0) throw GeometryError(name + ": surface graph is not symmetric at vertex " + std::to_string(gv[i]));
+      graph_.rev[i][j] = static_cast<std::uint8_t>(r);
+    }
 }
 
 void ConvexPolyhedron::recompute_planes() {
@@ -141,6 +239,7 @@ void ConvexPolyhedron::transform_into(const Pose& pose, ConvexPolyhedron& out) c
   }
   out.face_begin_ = face_begin_;
   out.face_index_ = face_index_;
+  out.graph_ = graph_;
 }
 
 ConvexPolyhedron ConvexPolyhedron::transformed(const Pose& pose) const {

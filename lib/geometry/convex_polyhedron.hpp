@@ -33,6 +33,23 @@ struct BoundingSphere {
   double radius = 0.0;
 };
 
+/// The polyhedron's surface as a graph of simple (degree-3) vertices: the form the contact clipper works on
+/// (geometry/overlap.cpp). A vertex where d > 3 faces meet is split into a chain of d − 2 coincident graph
+/// vertices joined by zero-length edges, so every polyhedron has exactly 2F − 4 graph vertices (Euler:
+/// Σ (d_v − 2) = 2E − 2V = 2F − 4). For graph vertex i, nbr[i] lists its three neighbours counter-clockwise seen
+/// from outside and face[i][j] is the face between nbr[i][j] and nbr[i][(j+1)%3]; walking a face
+/// counter-clockwise, one arrives at i from nbr[i][s] and leaves towards nbr[i][(s+2)%3] along face[i][(s+2)%3].
+/// rev[i][j] is the slot of i in nbr[nbr[i][j]] (so walks need no search); vertex[i] is the polyhedron vertex
+/// that graph vertex i sits at. Fixed by the topology: posing keeps it.
+struct VertexGraph {
+  static constexpr int kMax = 60;  ///< 2 kMaxFaces − 4 (checked below)
+  std::int32_t n = 0;
+  std::array<std::array<std::uint8_t, 3>, kMax> nbr{};
+  std::array<std::array<std::uint8_t, 3>, kMax> face{};
+  std::array<std::array<std::uint8_t, 3>, kMax> rev{};
+  std::array<std::uint8_t, kMax> vertex{};
+};
+
 class ConvexPolyhedron {
  public:
   static constexpr int kMaxVertices = 48;
@@ -58,6 +75,8 @@ class ConvexPolyhedron {
   double offset(int f) const { return offsets_[f]; }
   int face_size(int f) const { return face_begin_[f + 1] - face_begin_[f]; }
   int face_vertex(int f, int k) const { return face_index_[face_begin_[f] + k]; }
+  /// The surface as a graph of degree-3 vertices (see VertexGraph).
+  const VertexGraph& graph() const { return graph_; }
 
   /// Returns this polyhedron moved by the rigid pose (world = x + R(q) body). Allocation-free.
   ConvexPolyhedron transformed(const Pose& pose) const;
@@ -90,6 +109,10 @@ class ConvexPolyhedron {
   std::array<double, kMaxFaces> offsets_{};
   std::array<std::uint16_t, kMaxFaces + 1> face_begin_{};
   std::array<std::uint8_t, kMaxFaceIndices> face_index_{};
+  VertexGraph graph_;
+
+  void build_graph(const std::string& name);
 };
+static_assert(VertexGraph::kMax == 2 * ConvexPolyhedron::kMaxFaces - 4, "a polyhedron has 2F - 4 graph vertices");
 
 }  // namespace ridgedem::geometry

@@ -24,18 +24,20 @@ struct Overlap {
   Vec3 moment_b = Vec3::Zero();    ///< [m^3]
 };
 
-/// Per-pair temporal-coherence hint (kept in the contact history): the implementation may store e.g. the
-/// last separating plane so that the next call can reject or clip faster. Zero-initialised = no hint.
+/// Per-pair temporal-coherence hint (kept in the contact history, so restarts continue bit for bit): the last
+/// separating plane, tested first next time, and the plane of B that was clipped first (the deepest cut when it
+/// was chosen), clipped first again while it still cuts. Default-initialised = no hint.
 struct OverlapHint {
-  std::int16_t separating_face = -1;  ///< face index (A: >=0 .. nA-1, B: nA..) that separated last time
-  std::uint8_t flags = 0;
+  std::int16_t separating_face = -1;  ///< face index (A: 0 .. nA−1, B: nA ..) that separated last time, or −1
+  std::int8_t first_cut = -1;         ///< B face clipped first last time, or −1
 };
 
 /// Computes the overlap of world-posed polyhedra a and b. Returns true if V > 0; otherwise `out` is all zero
 /// (separated or touching pairs have V = 0 and S = 0). A vertex within 32 ulps × (pair size + coordinate
 /// magnitude) of a plane counts as lying on it, so overlaps thinner than that (~1e-14 of the size near the
-/// origin) are reported as touching. With a hint, the stored separating face is tested first; the hint is
-/// updated on every call (the separating face found, or −1 when overlapping).
+/// origin) are reported as touching. With a hint, the stored separating face is tested first and the stored first
+/// cut is clipped first; the hint is updated on every call. The hint changes only the order of the clipping
+/// planes, hence the result's round-off (to ~1e-15 relative), never whether the pair overlaps.
 bool overlap(const ConvexPolyhedron& a, const ConvexPolyhedron& b, Overlap& out, OverlapHint* hint = nullptr);
 
 }  // namespace ridgedem::geometry

@@ -15,7 +15,9 @@
 //     areas differ so that a wrong split fails), touching faces/edges/vertices (V = 0), identical bodies
 //     (V = vol, S = 0), containment (V = vol of the inner body, S = 0 when strictly inside), overlaps of 1e-12
 //     of a particle volume (V ≥ 0, finite, close to the closed form), symmetry V(A,B) = V(B,A),
-//     S(A,B) = −S(B,A), never NaN, and the separating-plane hint.
+//     S(A,B) = −S(B,A), never NaN, and the temporal-coherence hint: the separating face never hides a
+//     contact, and a stored first cut (any face of B, cutting or not) reproduces the result without the hint
+//     to round-off, coplanar faces included.
 // Tolerances and why:
 //  - closed forms (1) and the oracle (2): V to 1e-9 of the particle volume and the centroid to 1e-9 L, the
 //    acceptance stated for the contact narrow phase; the algorithm is exact up to round-off (~1e-15), so any
@@ -31,7 +33,7 @@
 //  - coplanar faces (4): V has a kink; the one-sided pieces are quadratic for frusta, so the central difference
 //    errs by O(h/L); h = 1e-8 L gives ~1e-8 relative (round-off ε/1e-8 ~ 1e-8 too); tolerance 1e-6 relative to
 //    |S|, while a wrong split of the coplanar areas errs by A_top/2 or A_bot/2 ≳ 0.1 |S|.
-//  - symmetry: round-off of the two clipping orders, kAccumulated (1e-12) × L³ for V and × L² for S.
+//  - symmetry and the hint: round-off of two clipping orders, kAccumulated (1e-12) × L³ for V and × L² for S.
 //  - 1e-12 overlaps: the depth itself (a difference of coordinates O(L)) carries a relative error ~ε L/δ ~ 1e-4;
 //    tolerance 1e-3 relative to the closed form.
 #include <CGAL/Convex_hull_3/dual/halfspace_intersection_3.h>
@@ -363,6 +365,15 @@ TEST_CASE("coplanar tops and bottoms of neighbouring floe elements", "[geometry]
     const Vec3 g = fd_translation(a, b, 1e-8 * L);  // see header: O(h/L) from the kink, h = 1e-8 L
     INFO("pair " << k << " S " << o.area_vector.transpose() << " fd " << g.transpose());
     REQUIRE((g - o.area_vector).norm() <= 1e-6 * S);
+    // The coherent path (a stored first cut) must find the coplanar faces too.
+    for (int f = 0; f < b.num_faces(); ++f) {
+      OverlapHint h;
+      h.first_cut = static_cast<std::int8_t>(f);
+      Overlap o2;
+      REQUIRE(overlap(a, b, o2, &h));
+      REQUIRE((o2.area_vector - o.area_vector).norm() <= kAccumulated * L * L);
+      REQUIRE(std::abs(o2.volume - o.volume) <= kAccumulated * L * L * L);
+    }
   }
 }
 
@@ -495,8 +506,37 @@ TEST_CASE("touching, identical, contained, tiny overlaps and the hint", "[geomet
       const bool with = overlap(a, b, o, &hint);
       const bool without = overlap(a, b, o2);
       REQUIRE(with == without);
-      REQUIRE(o.volume == o2.volume);
+      // The hint reorders the clipping planes (its first cut goes first), so the bits may differ by round-off.
+      REQUIRE(std::abs(o.volume - o2.volume) <= kAccumulated * 1.0);
+      REQUIRE((o.area_vector - o2.area_vector).norm() <= kAccumulated * 1.0);
     }
     REQUIRE(o.volume > 0.0);
+    REQUIRE(hint.first_cut >= 0);  // the coherent path was taken in the last steps
+  }
+  SECTION("a stored first cut, right, stale or wrong, gives the answer without the hint") {
+    // Every face of B as the first cut: planes that cut deepest, cut little, or do not cut A at all (the
+    // fallback to the full table). Compared to round-off (kAccumulated relative to L³, L², L³: the clipping
+    // orders differ); a wrong plane set or a lost coplanar face errs by a whole face's share.
+    int compared = 0;
+    for (int k = 0; k < 40; ++k) {
+      double delta;
+      const auto [a, b] = make_contact(rng, static_cast<Contact>(k % 5), delta);
+      Overlap ref;
+      if (!overlap(a, b, ref)) continue;
+      const double L = std::max(a.diameter(), b.diameter());
+      for (int g = 0; g < b.num_faces(); ++g) {
+        OverlapHint h;
+        h.first_cut = static_cast<std::int8_t>(g);
+        Overlap o2;
+        REQUIRE(overlap(a, b, o2, &h));
+        REQUIRE(std::abs(o2.volume - ref.volume) <= kAccumulated * L * L * L);
+        REQUIRE((o2.centroid - ref.centroid).norm() <= kAccumulated * L);
+        REQUIRE((o2.area_vector - ref.area_vector).norm() <= kAccumulated * L * L);
+        REQUIRE((o2.moment_a - ref.moment_a).norm() <= kAccumulated * L * L * L);
+        REQUIRE((o2.moment_b - ref.moment_b).norm() <= kAccumulated * L * L * L);
+        ++compared;
+      }
+    }
+    REQUIRE(compared >= 200);
   }
 }
