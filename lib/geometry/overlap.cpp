@@ -162,6 +162,81 @@ RIDGEDEM_SCALAR_LOOPS ClipResult clip(Polytope& P, const double* s, double eps, 
   return w >= 4 ? ClipResult::kCut : ClipResult::kEmpty;
 }
 
+// The first clip, straight from A's graph (vertex positions va, distances sv per polyhedron vertex): writes
+// only the kept vertices and the new ones into P, which is what clip() on a copy of the whole graph would
+// leave, without copying the cut-off part (usually most of A) or refilling its slots.
+RIDGEDEM_SCALAR_LOOPS ClipResult first_clip(const VertexGraph& gr, const Vec3* va, const double* sv, double eps,
+                                            int pl, Polytope& P) {
+  const int ng = gr.n;
+  std::array<std::uint8_t, VertexGraph::kMax> cut, remap;
+  int nk = 0, nneg = 0;
+  for (int i = 0; i < ng; ++i) {
+    const double si = sv[gr.vertex[i]];
+    const int c = si > eps;
+    cut[i] = static_cast<std::uint8_t>(c);
+    remap[i] = static_cast<std::uint8_t>(nk);
+    nk += 1 - c;
+    nneg += si < -eps;
+  }
+  if (nneg == 0) return ClipResult::kEmpty;
+  std::array<std::uint8_t, Polytope::kCap> far, far_slot;  // per new vertex: cut-off end (graph) and its slot
+  int nv = nk;
+  for (int i = 0; i < ng; ++i) {
+    if (cut[i]) continue;
+    const int ik = remap[i];
+    P.x[ik] = va[gr.vertex[i]];
+    P.face[ik] = gr.face[i];
+    for (int j = 0; j < 3; ++j) {
+      const int k = gr.nbr[i][j];
+      if (!cut[k]) {
+        P.nbr[ik][j] = remap[k];
+        P.rev[ik][j] = gr.rev[i][j];
+        continue;
+      }
+      if (nv >= Polytope::kCap) return ClipResult::kOverflow;
+      const int n = nv++;
+      const double s_i = sv[gr.vertex[i]], s_k = sv[gr.vertex[k]];
+      const double t = s_i < 0.0 ? s_i / (s_i - s_k) : 0.0;  // as in clip()
+      P.x[n] = va[gr.vertex[i]] + t * (va[gr.vertex[k]] - va[gr.vertex[i]]);
+      P.nbr[n][0] = static_cast<std::uint8_t>(ik);
+      P.rev[n][0] = static_cast<std::uint8_t>(j);
+      P.face[n][0] = gr.face[i][(j + 2) % 3];
+      P.face[n][1] = static_cast<std::uint8_t>(pl);
+      P.face[n][2] = gr.face[i][j];
+      P.nbr[ik][j] = static_cast<std::uint8_t>(n);
+      P.rev[ik][j] = 0;
+      far[n] = static_cast<std::uint8_t>(k);
+      far_slot[n] = gr.rev[i][j];
+    }
+  }
+  if (nv == nk) {  // nothing cut: the whole graph (the caller only calls this for a plane that cuts A)
+    P.nv = nk;
+    return ClipResult::kNoCut;
+  }
+  // Cap edges, walking the cut-off part in the graph; an edge back to a kept vertex i' through slot r there
+  // ends at the new vertex P.nbr[remap[i']][r].
+  for (int n = nk; n < nv; ++n) {
+    int cur = far[n], sl = far_slot[n], steps = 0;
+    for (;;) {
+      const int c = (sl + 2) % 3;
+      const int nxt = gr.nbr[cur][c];
+      if (!cut[nxt]) {
+        const int b = P.nbr[remap[nxt]][gr.rev[cur][c]];
+        P.nbr[n][2] = static_cast<std::uint8_t>(b);
+        P.rev[n][2] = 1;
+        P.nbr[b][1] = static_cast<std::uint8_t>(n);
+        P.rev[b][1] = 2;
+        break;
+      }
+      sl = gr.rev[cur][c];
+      cur = nxt;
+      if (++steps > ng) return ClipResult::kOverflow;  // unreachable: a face loop that opens also closes
+    }
+  }
+  P.nv = nv;
+  return nv >= 4 ? ClipResult::kCut : ClipResult::kEmpty;
+}
+
 // True if every vertex of q lies on or outside plane (n, d): s >= 0 (world coordinates, no tolerance:
 // exact touching counts as separated, V = 0 there).
 bool separates(const Vec3& n, double d, const ConvexPolyhedron& q) {
@@ -352,12 +427,14 @@ bool overlap(const ConvexPolyhedron& a, const ConvexPolyhedron& b, Overlap& out,
   // current polytope.
   Polytope P;
   const VertexGraph& gr = a.graph();
-  P.nv = gr.n;
-  for (int i = 0; i < gr.n; ++i) {
-    P.x[i] = va[gr.vertex[i]];
-    P.nbr[i] = gr.nbr[i];
-    P.rev[i] = gr.rev[i];
-    P.face[i] = gr.face[i];
+  if (ncut == 0) {  // A lies inside every plane of B
+    P.nv = gr.n;
+    for (int i = 0; i < gr.n; ++i) {
+      P.x[i] = va[gr.vertex[i]];
+      P.nbr[i] = gr.nbr[i];
+      P.rev[i] = gr.rev[i];
+      P.face[i] = gr.face[i];
+    }
   }
   std::array<double, Polytope::kCap> s;
   Vec3 sc = Vec3::Zero();                                  // bounding sphere of P (set after the first cut)
@@ -367,9 +444,7 @@ bool overlap(const ConvexPolyhedron& a, const ConvexPolyhedron& b, Overlap& out,
     const Vec3& n = nrm[nfa + g];
     int npos = 0, nneg = 0, non = 0;  // strictly outside, strictly inside, on the plane
     if (k == 0) {
-      const double* r0w = row[first_row].data();
-      for (int i = 0; i < P.nv; ++i) s[i] = r0w[gr.vertex[i]];
-      npos = nneg = 1;  // it cuts A (4a, 4b); clip() classifies
+      npos = nneg = 1;  // it cuts A (4a, 4b); first_clip() classifies
     } else {
       const double nx = n.x(), ny = n.y(), nz = n.z(), d = db[g];
       // A plane that keeps the whole bounding sphere of the (shrinking) polytope with margin keeps every vertex
@@ -390,7 +465,9 @@ bool overlap(const ConvexPolyhedron& a, const ConvexPolyhedron& b, Overlap& out,
       }
       continue;
     }
-    const ClipResult r = nneg == 0 ? ClipResult::kEmpty : clip(P, s.data(), eps, nfa + g);
+    const ClipResult r = k == 0    ? first_clip(gr, va.data(), row[first_row].data(), eps, nfa + g, P)
+                         : nneg == 0 ? ClipResult::kEmpty
+                                     : clip(P, s.data(), eps, nfa + g);
     if (k == 0 && r == ClipResult::kCut) {  // the sphere about the vertex mean of the first cut
       sc = Vec3::Zero();
       for (int i = 0; i < P.nv; ++i) sc += P.x[i];
