@@ -69,7 +69,7 @@ void ContactModel::accumulate(const ForceContext& ctx, ParticleState& s) {
     if (image == 0) {
       if (shapes_.aabb[i].overlaps(shapes_.aabb[j])) {
         ++tests;
-        geometry::overlap(shapes_.world[i], shapes_.world[j], ov, &rec.hint);
+        geometry::overlap(shapes_.world[i], shapes_.world[j], shapes_.aabb[i], shapes_.aabb[j], ov, &rec.hint);
       }
     } else if (overlap_with_image(shapes_, i, j, Vec3(0.0, image * broad_.period_y(), 0.0), ov, &rec.hint)) {
       ++tests;

@@ -24,7 +24,7 @@ inline bool overlap_with_image(const geometry::PosedShapes& shapes, std::int32_t
   if (!shapes.aabb[i].overlaps(bj)) return false;
   geometry::ConvexPolyhedron image = shapes.world[j];
   image.translate(offset);
-  geometry::overlap(shapes.world[i], image, ov, hint);
+  geometry::overlap(shapes.world[i], image, shapes.aabb[i], bj, ov, hint);  // bj = image.aabb(): rounding is monotone
   return true;
 }
 

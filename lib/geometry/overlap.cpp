@@ -300,6 +300,11 @@ void mark_coplanar(const ConvexPolyhedron& a, const Vec3& n, const double* s, do
 }  // namespace
 
 bool overlap(const ConvexPolyhedron& a, const ConvexPolyhedron& b, Overlap& out, OverlapHint* hint) {
+  return overlap(a, b, a.aabb(), b.aabb(), out, hint);
+}
+
+bool overlap(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Aabb& box_a, const Aabb& box_b,
+             Overlap& out, OverlapHint* hint) {
   out = Overlap{};
   const int nva = a.num_vertices(), nfa = a.num_faces(), nvb = b.num_vertices(), nfb = b.num_faces();
   if (nva < 4 || nvb < 4) return false;
@@ -315,19 +320,7 @@ bool overlap(const ConvexPolyhedron& a, const ConvexPolyhedron& b, Overlap& out,
   }
 
   // 2. AABBs (also give the local origin and the size scale).
-  Vec3 loa = a.vertex(0), hia = loa, lob = b.vertex(0), hib = lob, suma = Vec3::Zero(), sumb = Vec3::Zero();
-  for (int i = 0; i < nva; ++i) {
-    const Vec3& p = a.vertex(i);
-    loa = loa.cwiseMin(p);
-    hia = hia.cwiseMax(p);
-    suma += p;
-  }
-  for (int i = 0; i < nvb; ++i) {
-    const Vec3& p = b.vertex(i);
-    lob = lob.cwiseMin(p);
-    hib = hib.cwiseMax(p);
-    sumb += p;
-  }
+  const Vec3 &loa = box_a.lo, &hia = box_a.hi, &lob = box_b.lo, &hib = box_b.hi;
   if ((hia.array() < lob.array()).any() || (hib.array() < loa.array()).any()) {
     if (hint) hint->separating_face = -1;
     return false;
@@ -336,7 +329,7 @@ bool overlap(const ConvexPolyhedron& a, const ConvexPolyhedron& b, Overlap& out,
                               std::max(lob.cwiseAbs().maxCoeff(), hib.cwiseAbs().maxCoeff()));
   const double size = std::max((hia - loa).maxCoeff(), (hib - lob).maxCoeff());
   const double eps = kOnPlaneUlps * std::numeric_limits<double>::epsilon() * (size + mag);
-  const Vec3 o = detail::exact_shift_origin(0.5 * (suma / nva + sumb / nvb), mag);
+  const Vec3 o = detail::exact_shift_origin(0.25 * ((loa + hia) + (lob + hib)), mag);
 
   // 3. A in the local frame (also as coordinate columns for the distance table).
   alignas(16) std::array<double, ConvexPolyhedron::kMaxVertices> ax, ay, az;

@@ -40,4 +40,9 @@ struct OverlapHint {
 /// planes, hence the result's round-off (to ~1e-15 relative), never whether the pair overlaps.
 bool overlap(const ConvexPolyhedron& a, const ConvexPolyhedron& b, Overlap& out, OverlapHint* hint = nullptr);
 
+/// The same with the bodies' AABBs given, as the contact model keeps them per step (box_a = a.aabb() and
+/// box_b = b.aabb() exactly; then the result is bit for bit that of the call above).
+bool overlap(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Aabb& box_a, const Aabb& box_b,
+             Overlap& out, OverlapHint* hint = nullptr);
+
 }  // namespace ridgedem::geometry
