@@ -343,14 +343,13 @@ bool overlap(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Aabb& b
   }
   for (int f = 0; f < nfa; ++f) both[f] = 0;
 
-  // 4. B's planes in the local frame (re-anchored at one of their vertices).
+  // 4. B's planes in the local frame, re-anchored at one of their vertices (when needed: a plane that the
+  // polytope's bounding sphere clears in world coordinates is never anchored, see step 5).
   std::array<Vec3, kMaxPlanes> nrm;  // every face plane of the pair: A's, then B's
   std::array<double, ConvexPolyhedron::kMaxFaces> db;
   for (int f = 0; f < nfa; ++f) nrm[f] = a.normal(f);
-  for (int g = 0; g < nfb; ++g) {
-    nrm[nfa + g] = b.normal(g);
-    db[g] = nrm[nfa + g].dot(b.vertex(b.face_vertex(g, 0)) - o);
-  }
+  for (int g = 0; g < nfb; ++g) nrm[nfa + g] = b.normal(g);
+  auto anchor = [&](int g) { return nrm[nfa + g].dot(b.vertex(b.face_vertex(g, 0)) - o); };
   std::array<std::array<double, ConvexPolyhedron::kMaxVertices>, 2> row;  // first cutting row + scratch
   std::array<std::uint8_t, ConvexPolyhedron::kMaxFaces> cut_plane, cut_depth;
   int ncut = 0, first_row = 0;
@@ -360,6 +359,7 @@ bool overlap(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Aabb& b
   bool coherent = false;
   if (hint && hint->first_cut >= 0 && hint->first_cut < nfb) {
     const int g = hint->first_cut;
+    db[g] = anchor(g);
     int npos, nneg;
     distance_row(ax.data(), ay.data(), az.data(), nva, nrm[nfa + g], db[g], eps, row[0].data(), npos, nneg);
     if (nneg == 0) {  // A lies on or outside this plane of B
@@ -381,6 +381,7 @@ bool overlap(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Aabb& b
     int best = -1;
     for (int g = 0; g < nfb; ++g) {
       const int r = best >= 0 ? 1 - first_row : first_row;
+      db[g] = anchor(g);
       int npos, nneg;
       distance_row(ax.data(), ay.data(), az.data(), nva, nrm[nfa + g], db[g], eps, row[r].data(), npos, nneg);
       if (nneg == 0) {  // A lies on or outside this plane of B
@@ -432,6 +433,7 @@ bool overlap(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Aabb& b
   std::array<double, Polytope::kCap> s;
   Vec3 sc = Vec3::Zero();                                  // bounding sphere of P (set after the first cut)
   double sr = std::numeric_limits<double>::infinity();
+  Vec3 scw = Vec3::Zero();
   for (int k = 0; k < ncut; ++k) {
     const int g = cut_plane[k];
     const Vec3& n = nrm[nfa + g];
@@ -439,10 +441,12 @@ bool overlap(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Aabb& b
     if (k == 0) {
       npos = nneg = 1;  // it cuts A (4a, 4b); first_clip() classifies
     } else {
-      const double nx = n.x(), ny = n.y(), nz = n.z(), d = db[g];
+      const double nx = n.x(), ny = n.y(), nz = n.z();
       // A plane that keeps the whole bounding sphere of the (shrinking) polytope with margin keeps every vertex
-      // strictly inside: the margin eps dwarfs the round-off of either distance.
-      if (nx * sc.x() + ny * sc.y() + nz * sc.z() - d + sr < -2.0 * eps) continue;
+      // strictly inside. Tested in world coordinates (world offset, centre sc + o): the margin 2 eps dwarfs the
+      // round-off of either distance (~ε (size + |coordinates|)).
+      if (nx * scw.x() + ny * scw.y() + nz * scw.z() - b.offset(g) + sr < -2.0 * eps) continue;
+      const double d = db[g] = anchor(g);
       for (int i = 0; i < P.nv; ++i) {
         s[i] = nx * P.x[i].x() + ny * P.x[i].y() + nz * P.x[i].z() - d;
         npos += s[i] > eps;
@@ -468,6 +472,7 @@ bool overlap(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Aabb& b
       double r2 = 0.0;
       for (int i = 0; i < P.nv; ++i) r2 = std::max(r2, (P.x[i] - sc).squaredNorm());
       sr = std::sqrt(r2);
+      scw = sc + o;
     }
     if (r == ClipResult::kCut || r == ClipResult::kNoCut) continue;
     // Empty (or, unreachable for valid input, over capacity): V = 0. Remember a separating face if any.
