@@ -213,24 +213,46 @@ RIDGEDEM_SCALAR_LOOPS ClipResult first_clip(const VertexGraph& gr, const Vec3* v
     P.nv = nk;
     return ClipResult::kNoCut;
   }
-  // Cap edges, walking the cut-off part in the graph; an edge back to a kept vertex i' through slot r there
-  // ends at the new vertex P.nbr[remap[i']][r].
-  for (int n = nk; n < nv; ++n) {
-    int cur = far[n], sl = far_slot[n], steps = 0;
-    for (;;) {
-      const int c = (sl + 2) % 3;
-      const int nxt = gr.nbr[cur][c];
-      if (!cut[nxt]) {
-        const int b = P.nbr[remap[nxt]][gr.rev[cur][c]];
-        P.nbr[n][2] = static_cast<std::uint8_t>(b);
-        P.rev[n][2] = 1;
-        P.nbr[b][1] = static_cast<std::uint8_t>(n);
-        P.rev[b][1] = 2;
-        break;
+  // Cap edges: from each new vertex n (on kept i → cut-off k, face F = face[n][2]) to the new vertex b that
+  // follows it on F, walking whichever part of F is shorter in total: forwards through the cut-off part in the
+  // graph (an edge back to a kept vertex i' through slot r there ends at the new vertex P.nbr[remap[i']][r]),
+  // or backwards through the kept part in P (arriving at v from nbr[t], the previous vertex is nbr[(t+1) % 3]).
+  if (nk < ng - nk) {
+    for (int n = nk; n < nv; ++n) {
+      int cur = P.nbr[n][0], t = P.rev[n][0], steps = 0;
+      for (;;) {
+        const int c = (t + 1) % 3;
+        const int nxt = P.nbr[cur][c];
+        if (nxt >= nk) {
+          P.nbr[n][2] = static_cast<std::uint8_t>(nxt);
+          P.rev[n][2] = 1;
+          P.nbr[nxt][1] = static_cast<std::uint8_t>(n);
+          P.rev[nxt][1] = 2;
+          break;
+        }
+        t = P.rev[cur][c];
+        cur = nxt;
+        if (++steps > ng) return ClipResult::kOverflow;  // unreachable: a face loop that opens also closes
       }
-      sl = gr.rev[cur][c];
-      cur = nxt;
-      if (++steps > ng) return ClipResult::kOverflow;  // unreachable: a face loop that opens also closes
+    }
+  } else {
+    for (int n = nk; n < nv; ++n) {
+      int cur = far[n], sl = far_slot[n], steps = 0;
+      for (;;) {
+        const int c = (sl + 2) % 3;
+        const int nxt = gr.nbr[cur][c];
+        if (!cut[nxt]) {
+          const int b = P.nbr[remap[nxt]][gr.rev[cur][c]];
+          P.nbr[n][2] = static_cast<std::uint8_t>(b);
+          P.rev[n][2] = 1;
+          P.nbr[b][1] = static_cast<std::uint8_t>(n);
+          P.rev[b][1] = 2;
+          break;
+        }
+        sl = gr.rev[cur][c];
+        cur = nxt;
+        if (++steps > ng) return ClipResult::kOverflow;  // unreachable: a face loop that opens also closes
+      }
     }
   }
   P.nv = nv;
