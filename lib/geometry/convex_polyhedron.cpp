@@ -1,6 +1,7 @@
 // ridgedem/geometry/convex_polyhedron.cpp — construction, validation and posing of ConvexPolyhedron.
 #include "geometry/convex_polyhedron.hpp"
 
+#include <atomic>
 #include <cmath>
 #include <sstream>
 #include <vector>
@@ -79,6 +80,8 @@ ConvexPolyhedron ConvexPolyhedron::from_faces(std::span<const Vec3> vertices,
     }
   }
   p.build_graph(name);
+  static std::atomic<std::uint64_t> next_topology{1};  // only compared for equality: no effect on results
+  p.topology_id_ = next_topology.fetch_add(1, std::memory_order_relaxed);
   return p;
 }
 
@@ -237,9 +240,12 @@ void ConvexPolyhedron::transform_into(const Pose& pose, ConvexPolyhedron& out) c
     out.normals_[f] = R * normals_[f];
     out.offsets_[f] = offsets_[f] + out.normals_[f].dot(pose.x);
   }
-  out.face_begin_ = face_begin_;
-  out.face_index_ = face_index_;
-  out.graph_ = graph_;
+  if (out.topology_id_ != topology_id_ || topology_id_ == 0) {
+    out.face_begin_ = face_begin_;
+    out.face_index_ = face_index_;
+    out.graph_ = graph_;
+    out.topology_id_ = topology_id_;
+  }
 }
 
 ConvexPolyhedron ConvexPolyhedron::transformed(const Pose& pose) const {

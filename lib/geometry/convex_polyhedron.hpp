@@ -110,6 +110,10 @@ class ConvexPolyhedron {
   std::array<std::uint16_t, kMaxFaces + 1> face_begin_{};
   std::array<std::uint8_t, kMaxFaceIndices> face_index_{};
   VertexGraph graph_;
+  /// Identifies the topology (face loops and graph): set by from_faces, shared by copies and posed copies, so
+  /// transform_into copies the topology (about 0.8 kB) only into a polyhedron that does not have it yet — the
+  /// per-step re-posing of a particle then writes vertices and planes only. 0 = none.
+  std::uint64_t topology_id_ = 0;
 
   void build_graph(const std::string& name);
 };

@@ -13,7 +13,8 @@
 //     traces each face's counter-clockwise vertex loop exactly once — the same cyclic sequence of polyhedron
 //     vertices as the face list, once consecutive copies of a split vertex are merged — so the clipper's
 //     integration sees the faces the polyhedron has.
-//  4. Posing keeps the graph (topology only).
+//  4. Posing keeps the graph (topology only); posing into a polyhedron of another topology replaces it (the
+//     re-posing copies topology only when it differs).
 // All checks are exact (integer topology); a wrong slot or face label fails them outright.
 #include <catch2/catch.hpp>
 
@@ -113,6 +114,25 @@ TEST_CASE("simple-vertex graphs of simple and non-simple polyhedra", "[geometry]
     const auto pyr = ConvexPolyhedron::from_faces(pv, pf, "pyramid");
     check_graph(pyr);
     REQUIRE(pyr.graph().n == 6);  // apex of degree 4 → 2, four base vertices of degree 3
+  }
+  SECTION("re-posing into a polyhedron of another topology replaces the topology") {
+    // transform_into copies the face loops and the graph only when the target's topology differs (the
+    // per-step re-posing of a particle skips them): posing a box into a former prism must yield the box.
+    Rng rng(4);
+    const auto box = ConvexPolyhedron::box(Vec3(0.5, 0.3, 0.2));
+    const auto prism = ConvexPolyhedron::prism(testing::floe_polygon(rng, 1.0, 0.1), -0.93, 0.07);
+    ConvexPolyhedron out;
+    prism.transform_into(Pose{Vec3(1, 0, 0), Quat::Identity()}, out);
+    REQUIRE(out.num_faces() == prism.num_faces());
+    box.transform_into(Pose{Vec3(0, 2, 0), testing::random_rotation(rng)}, out);
+    REQUIRE(out.num_faces() == 6);
+    REQUIRE(out.graph().n == 8);
+    for (int f = 0; f < 6; ++f)
+      for (int k = 0; k < 4; ++k) REQUIRE(out.face_vertex(f, k) == box.face_vertex(f, k));
+    check_graph(out);
+    box.transform_into(Pose{Vec3(0, 0, 3), testing::random_rotation(rng)}, out);  // same topology again
+    check_graph(out);
+    for (int i = 0; i < 8; ++i) REQUIRE(out.graph().nbr[i] == box.graph().nbr[i]);
   }
   SECTION("rubble hulls (vertices of degree up to ~7), posed") {
     Rng rng(8);
