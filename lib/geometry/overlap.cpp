@@ -67,6 +67,35 @@ static_assert(Polytope::kCap <= 256 && kMaxPlanes <= 256, "indices are stored as
 
 enum class ClipResult { kNoCut, kCut, kEmpty, kOverflow };
 
+// New vertex n of P on the edge from kept vertex i (slot j there; P.face[i] given as fi) to a cut-off vertex,
+// at x: its neighbour 0 is i, its faces are the two faces of the edge and the cap plane pl; i now points at n.
+// Neighbours 1 and 2 (the cap) are set by link_cap.
+inline void start_new_vertex(Polytope& P, int n, const Vec3& x, int i, int j,
+                             const std::array<std::uint8_t, 3>& fi, int pl) {
+  P.x[n] = x;
+  P.nbr[n][0] = static_cast<std::uint8_t>(i);
+  P.rev[n][0] = static_cast<std::uint8_t>(j);
+  P.face[n][0] = fi[(j + 2) % 3];
+  P.face[n][1] = static_cast<std::uint8_t>(pl);
+  P.face[n][2] = fi[j];
+  P.nbr[i][j] = static_cast<std::uint8_t>(n);
+  P.rev[i][j] = 0;
+}
+
+// The point of a kept–cut edge on the plane: s_i <= eps < s_k; a kept end on the plane (s_i >= 0) is the point.
+inline Vec3 edge_point(const Vec3& xi, double si, const Vec3& xk, double sk) {
+  const double t = si < 0.0 ? si / (si - sk) : 0.0;
+  return xi + t * (xk - xi);
+}
+
+// Cap edge n → b: b follows n on the face n opens (face[n][2]).
+inline void link_cap(Polytope& P, int n, int b) {
+  P.nbr[n][2] = static_cast<std::uint8_t>(b);
+  P.rev[n][2] = 1;
+  P.nbr[b][1] = static_cast<std::uint8_t>(n);
+  P.rev[b][1] = 2;
+}
+
 // Clips P in place by the half-space of plane `pl` given the vertex distances s (signed, outward). A vertex
 // with s > eps is cut off; one with s <= eps is kept (within eps of the plane it lies on it: an edge from it
 // to a cut-off vertex ends at it). Every kept–cut edge gets a new vertex; the new vertices are joined into the
@@ -92,16 +121,7 @@ RIDGEDEM_SCALAR_LOOPS ClipResult clip(Polytope& P, const double* s, double eps, 
   // New vertex on the edge from kept i (slot j there) to cut-off k (slot jk there).
   auto split = [&](int i, int j, int k, int jk) {
     const int n = P.nv++;
-    // s[i] <= eps < s[k]; a kept vertex on the plane (s[i] >= 0) is the edge's end itself.
-    const double t = s[i] < 0.0 ? s[i] / (s[i] - s[k]) : 0.0;
-    P.x[n] = P.x[i] + t * (P.x[k] - P.x[i]);
-    P.nbr[n][0] = static_cast<std::uint8_t>(i);
-    P.rev[n][0] = static_cast<std::uint8_t>(j);
-    P.face[n][0] = P.face[i][(j + 2) % 3];
-    P.face[n][1] = static_cast<std::uint8_t>(pl);
-    P.face[n][2] = P.face[i][j];
-    P.nbr[i][j] = static_cast<std::uint8_t>(n);
-    P.rev[i][j] = 0;
+    start_new_vertex(P, n, edge_point(P.x[i], s[i], P.x[k], s[k]), i, j, P.face[i], pl);
     P.nbr[k][jk] = static_cast<std::uint8_t>(n);
     far[n] = static_cast<std::uint8_t>(k);
     far_slot[n] = static_cast<std::uint8_t>(jk);
@@ -134,10 +154,7 @@ RIDGEDEM_SCALAR_LOOPS ClipResult clip(Polytope& P, const double* s, double eps, 
       const int c = (sl + 2) % 3;
       const int nxt = P.nbr[cur][c];
       if (nxt >= nv0) {
-        P.nbr[n][2] = static_cast<std::uint8_t>(nxt);
-        P.rev[n][2] = 1;
-        P.nbr[nxt][1] = static_cast<std::uint8_t>(n);
-        P.rev[nxt][1] = 2;
+        link_cap(P, n, nxt);
         break;
       }
       sl = P.rev[cur][c];
@@ -195,16 +212,8 @@ RIDGEDEM_SCALAR_LOOPS ClipResult first_clip(const VertexGraph& gr, const Vec3* v
       }
       if (nv >= Polytope::kCap) return ClipResult::kOverflow;
       const int n = nv++;
-      const double s_i = sv[gr.vertex[i]], s_k = sv[gr.vertex[k]];
-      const double t = s_i < 0.0 ? s_i / (s_i - s_k) : 0.0;  // as in clip()
-      P.x[n] = va[gr.vertex[i]] + t * (va[gr.vertex[k]] - va[gr.vertex[i]]);
-      P.nbr[n][0] = static_cast<std::uint8_t>(ik);
-      P.rev[n][0] = static_cast<std::uint8_t>(j);
-      P.face[n][0] = gr.face[i][(j + 2) % 3];
-      P.face[n][1] = static_cast<std::uint8_t>(pl);
-      P.face[n][2] = gr.face[i][j];
-      P.nbr[ik][j] = static_cast<std::uint8_t>(n);
-      P.rev[ik][j] = 0;
+      const int vi = gr.vertex[i], vk = gr.vertex[k];
+      start_new_vertex(P, n, edge_point(va[vi], sv[vi], va[vk], sv[vk]), ik, j, gr.face[i], pl);
       far[n] = static_cast<std::uint8_t>(k);
       far_slot[n] = gr.rev[i][j];
     }
@@ -224,10 +233,7 @@ RIDGEDEM_SCALAR_LOOPS ClipResult first_clip(const VertexGraph& gr, const Vec3* v
         const int c = (t + 1) % 3;
         const int nxt = P.nbr[cur][c];
         if (nxt >= nk) {
-          P.nbr[n][2] = static_cast<std::uint8_t>(nxt);
-          P.rev[n][2] = 1;
-          P.nbr[nxt][1] = static_cast<std::uint8_t>(n);
-          P.rev[nxt][1] = 2;
+          link_cap(P, n, nxt);
           break;
         }
         t = P.rev[cur][c];
@@ -242,11 +248,7 @@ RIDGEDEM_SCALAR_LOOPS ClipResult first_clip(const VertexGraph& gr, const Vec3* v
         const int c = (sl + 2) % 3;
         const int nxt = gr.nbr[cur][c];
         if (!cut[nxt]) {
-          const int b = P.nbr[remap[nxt]][gr.rev[cur][c]];
-          P.nbr[n][2] = static_cast<std::uint8_t>(b);
-          P.rev[n][2] = 1;
-          P.nbr[b][1] = static_cast<std::uint8_t>(n);
-          P.rev[b][1] = 2;
+          link_cap(P, n, P.nbr[remap[nxt]][gr.rev[cur][c]]);
           break;
         }
         sl = gr.rev[cur][c];
