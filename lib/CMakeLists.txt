@@ -6,7 +6,7 @@ add_library(ridgedem_core STATIC ${_core_src} ${CMAKE_CURRENT_BINARY_DIR}/build_
 target_include_directories(ridgedem_core PUBLIC ${PROJECT_SOURCE_DIR}/lib)
 target_link_libraries(ridgedem_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 
-foreach(m geometry bonds contact hydro integrate scene io analysis)
+foreach(m geometry bonds contact hydro integrate scene io run analysis)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${m}/CMakeLists.txt)
     add_subdirectory(${m})
   endif()

@@ -325,20 +325,22 @@ struct Reader {
 };
 }  // namespace
 
+// Layout: column by column, every double column first and each a multiple of 8 bytes long, so the blob is a
+// sequence of aligned 8-byte words that the checkpoint's byte shuffle and deflate compress well; the per-beam
+// states and the damping flag (single bytes) come last.
 std::vector<std::uint8_t> BeamSet::save_history() const {
   std::vector<std::uint8_t> b;
-  put(b, static_cast<std::uint64_t>(beams_.size()));
-  for (const Beam& bm : beams_) {
-    put(b, bm.kappa);
-    put(b, bm.D);
-    put(b, static_cast<std::uint8_t>(bm.state));
-  }
+  const std::size_t n = beams_.size();
+  put(b, static_cast<std::uint64_t>(n));
+  for (const Beam& bm : beams_) put(b, bm.kappa);
+  for (const Beam& bm : beams_) put(b, bm.D);
   put_vec(b, stored_);
   put_vec(b, damp_);
   put_vec(b, frac_);
   put_vec(b, fd_prev_);
   put_vec(b, onset_shares_);
   put_vec(b, events_);
+  for (const Beam& bm : beams_) put(b, static_cast<std::uint8_t>(bm.state));
   put(b, static_cast<std::uint8_t>(damping_on_));
   return b;
 }
@@ -348,17 +350,15 @@ void BeamSet::restore_history(const std::vector<std::uint8_t>& blob) {
   const auto n = r.get<std::uint64_t>();
   if (n != beams_.size())
     throw Error("beams: checkpoint holds " + std::to_string(n) + " beams, the case " + std::to_string(beams_.size()));
-  for (Beam& bm : beams_) {
-    bm.kappa = r.get<double>();
-    bm.D = r.get<double>();
-    bm.state = static_cast<BondState>(r.get<std::uint8_t>());
-  }
+  for (Beam& bm : beams_) bm.kappa = r.get<double>();
+  for (Beam& bm : beams_) bm.D = r.get<double>();
   r.get_vec(stored_);
   r.get_vec(damp_);
   r.get_vec(frac_);
   r.get_vec(fd_prev_);
   r.get_vec(onset_shares_);
   r.get_vec(events_);
+  for (Beam& bm : beams_) bm.state = static_cast<BondState>(r.get<std::uint8_t>());
   damping_on_ = r.get<std::uint8_t>() != 0;
   if (r.pos != blob.size()) throw Error("beams: checkpoint history has trailing bytes");
 }

@@ -1,13 +1,8 @@
-// ridgedem/io/checkpoint.hpp — the complete state needed to continue a run bit for bit, as an HDF5 file.
-//
-// Contents: the resolved case text (and where it came from), the run token that ties the checkpoint to the
-// partial result file, the thread count, the particle state (x, q, the half-step velocities v^{n−½},
-// omega^{n−½}, and force/torque = F^n, which the restart does not re-evaluate), the integrator's own state
-// (integrate::SimulationCheckpoint: t, n, dt, l^{n−½}, work_in, drag and guard histories), the output
-// counters and the series so far, and one opaque history blob per System force term
-// (ForceTerm::save_history) for later issues. Written to "<path>.tmp" and renamed, so a checkpoint on disk is
-// always complete (the previous one survives an interrupted write).
-// Continuing bit for bit needs the same build and the same thread count (recorded; the driver warns).
+// ridgedem/io/checkpoint.hpp — everything a run needs to continue bit for bit, in one relocatable HDF5 file:
+// the resolved case, the dynamic state, the integrator's and the force terms' histories, and the results so far
+// (io/run_record.hpp). Shapes, masses and inertias are not stored — they are rebuilt from the case and its seed
+// and checked against `scene_hash`. Every dataset is packed (shuffle + deflate + Fletcher-32): compact, and a
+// damaged checkpoint is refused. Written under "<path>.tmp" and renamed, so a checkpoint on disk is complete.
 #pragma once
 #include <cstdint>
 #include <string>
@@ -15,7 +10,7 @@
 
 #include "core/particle_state.hpp"
 #include "integrate/simulation.hpp"
-#include "io/result_writer.hpp"
+#include "io/run_record.hpp"
 
 namespace ridgedem::io {
 
@@ -24,30 +19,42 @@ struct TermHistory {
   std::vector<std::uint8_t> blob;  ///< ForceTerm::save_history()
 };
 
+/// The per-particle arrays that change during a run (the rest of ParticleState comes from the case).
+struct DynamicState {
+  std::vector<Vec3> x, v, omega, force, torque;  ///< v, omega: half-step values; force, torque: F^n, tau^n
+  std::vector<Quat> q;
+  std::size_t size() const { return x.size(); }
+};
+DynamicState dynamic_state(const ParticleState& s);
+/// Copies the arrays into `s` (same size: checked by the caller).
+void restore_dynamic_state(const DynamicState& d, ParticleState& s);
+
 struct Checkpoint {
   // Identity of the run
-  std::string case_text;    ///< resolved case (TOML)
-  std::string case_source;  ///< the case file as given
-  std::string base_dir;     ///< folder of the case file
-  std::string result_path;  ///< final path of the result being written
+  std::string case_text;     ///< resolved case (TOML): continues the run without the case file
+  std::string case_source;   ///< the case file as given (for messages)
+  std::string base_dir;      ///< folder of the case file (relative paths inside the case, e.g. OBJ files)
+  std::string result_name;   ///< file name of the result being written (no folder)
   std::uint64_t run_token = 0;
+  std::uint64_t scene_hash = 0;  ///< of the built scene's shapes, masses, inertias and motions
   int threads = 1;
-  double wall_time_s = 0.0;  ///< wall time spent so far (all segments)
-  std::string reason;        ///< "periodic", "interrupt", "instability", "test"
+  double wall_time_s = 0.0;  ///< wall time spent so far (all chunks)
+  std::string reason;        ///< "periodic", "budget", "interrupt", "instability", "test"
+  double duration = 0.0;     ///< run.duration of the run [s]
+  double delta = -1.0;       ///< pushed distance reached [m] (ridging; −1 otherwise)
   // Simulation
-  ParticleState state;
+  DynamicState state;
   integrate::SimulationCheckpoint sim;
   std::vector<TermHistory> terms;
-  // Output
-  std::int64_t next_series = 0;    ///< index k of the next series sample (at k · series_interval)
-  std::int64_t next_snapshot = 0;  ///< index k of the next snapshot
-  std::vector<SeriesColumn> series;
-  std::vector<double> snapshot_times;
+  // Results so far
+  RunRecord record;
 };
 
-/// Writes atomically (temporary name, then rename).
+/// Writes atomically (temporary name, then rename). Throws Error if any state value is not finite (a state that
+/// failed is never written over a good checkpoint).
 void write_checkpoint(const std::string& path, const Checkpoint& cp);
-/// Reads a checkpoint; throws Error with the path if it is missing or not a ridgedem checkpoint.
+/// Reads a checkpoint; throws Error naming the path if it is missing, not a ridgedem checkpoint, of another
+/// version, or damaged (a checksum fails).
 Checkpoint read_checkpoint(const std::string& path);
 
 }  // namespace ridgedem::io

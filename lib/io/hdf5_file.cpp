@@ -79,10 +79,10 @@ void Id::reset() {
   id_ = -1;
 }
 
-Id create_file(const std::string& path) {
+Id create_file(const std::string& path, Format format) {
   quiet();
   Id fapl(H5Pcreate(H5P_FILE_ACCESS));
-  H5Pset_libver_bounds(fapl, H5F_LIBVER_V18, H5F_LIBVER_LATEST);
+  H5Pset_libver_bounds(fapl, format == Format::v110 ? H5F_LIBVER_V110 : H5F_LIBVER_V18, H5F_LIBVER_LATEST);
   Id f(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl));
   if (!f.valid()) fail("cannot create " + path);
   return f;
@@ -189,14 +189,23 @@ std::int64_t read_attr_int(hid_t obj, const std::string& name) { return read_sca
 std::uint64_t read_attr_uint(hid_t obj, const std::string& name) { return read_scalar_attr<std::uint64_t>(obj, name); }
 
 template <class T>
-void write_dataset(hid_t loc, const std::string& name, const T* data, const std::vector<hsize_t>& dims) {
+void write_dataset(hid_t loc, const std::string& name, const T* data, const std::vector<hsize_t>& dims,
+                   Storage storage) {
   quiet();
   if (H5Lexists(loc, name.c_str(), H5P_DEFAULT) > 0) H5Ldelete(loc, name.c_str(), H5P_DEFAULT);
-  Id space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr));
-  Id d(H5Dcreate2(loc, name.c_str(), file_type<T>(), space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
-  if (!d.valid()) fail("cannot create dataset " + name + " in " + file_of(loc));
   hsize_t n = 1;
   for (hsize_t x : dims) n *= x;
+  Id space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr));
+  Id dcpl(H5Pcreate(H5P_DATASET_CREATE));
+  // One chunk holding the whole dataset (an empty one stays contiguous: a chunk cannot be empty). Shuffle
+  // groups the bytes of equal significance, which is what lets deflate shrink float64 state.
+  if (storage == Storage::packed && n > 0) {
+    if (H5Pset_chunk(dcpl, static_cast<int>(dims.size()), dims.data()) < 0 || H5Pset_fletcher32(dcpl) < 0 ||
+        H5Pset_shuffle(dcpl) < 0 || H5Pset_deflate(dcpl, 4) < 0)
+      fail("cannot set up packed storage for dataset " + name + " in " + file_of(loc));
+  }
+  Id d(H5Dcreate2(loc, name.c_str(), file_type<T>(), space, H5P_DEFAULT, dcpl, H5P_DEFAULT));
+  if (!d.valid()) fail("cannot create dataset " + name + " in " + file_of(loc));
   if (n > 0 && H5Dwrite(d, mem_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
     fail("cannot write dataset " + name + " in " + file_of(loc));
 }
@@ -213,17 +222,24 @@ std::vector<T> read_dataset(hid_t loc, const std::string& name, std::vector<hsiz
   hsize_t n = 1;
   for (hsize_t x : dd) n *= x;
   std::vector<T> out(static_cast<std::size_t>(n));
-  if (n > 0 && H5Dread(d, mem_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0)
-    fail("cannot read dataset " + name + " in " + file_of(loc));
+  if (n > 0 && H5Dread(d, mem_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0) {
+    Id dcpl(H5Dget_create_plist(d));
+    unsigned flags = 0;
+    std::size_t nelmts = 0;
+    const bool checked = dcpl.valid() && H5Pget_filter_by_id2(dcpl, H5Z_FILTER_FLETCHER32, &flags, &nelmts, nullptr,
+                                                              0, nullptr, nullptr) >= 0;
+    fail("cannot read dataset " + name + " in " + file_of(loc) +
+         (checked ? ": its checksum or compressed data is damaged" : ""));
+  }
   if (dims) *dims = dd;
   return out;
 }
 
-template void write_dataset<double>(hid_t, const std::string&, const double*, const std::vector<hsize_t>&);
-template void write_dataset<std::int32_t>(hid_t, const std::string&, const std::int32_t*, const std::vector<hsize_t>&);
-template void write_dataset<std::int64_t>(hid_t, const std::string&, const std::int64_t*, const std::vector<hsize_t>&);
-template void write_dataset<std::uint8_t>(hid_t, const std::string&, const std::uint8_t*, const std::vector<hsize_t>&);
-template void write_dataset<std::uint64_t>(hid_t, const std::string&, const std::uint64_t*, const std::vector<hsize_t>&);
+template void write_dataset<double>(hid_t, const std::string&, const double*, const std::vector<hsize_t>&, Storage);
+template void write_dataset<std::int32_t>(hid_t, const std::string&, const std::int32_t*, const std::vector<hsize_t>&, Storage);
+template void write_dataset<std::int64_t>(hid_t, const std::string&, const std::int64_t*, const std::vector<hsize_t>&, Storage);
+template void write_dataset<std::uint8_t>(hid_t, const std::string&, const std::uint8_t*, const std::vector<hsize_t>&, Storage);
+template void write_dataset<std::uint64_t>(hid_t, const std::string&, const std::uint64_t*, const std::vector<hsize_t>&, Storage);
 template std::vector<double> read_dataset<double>(hid_t, const std::string&, std::vector<hsize_t>*);
 template std::vector<std::int32_t> read_dataset<std::int32_t>(hid_t, const std::string&, std::vector<hsize_t>*);
 template std::vector<std::int64_t> read_dataset<std::int64_t>(hid_t, const std::string&, std::vector<hsize_t>*);

@@ -33,8 +33,11 @@ class Id {
   hid_t id_ = -1;
 };
 
+/// File format lower bound: HDF5 1.8 (results: readable by older tools) or 1.10 (checkpoints: a dataset stored
+/// as one chunk then needs no B-tree index, which matters for files of many small packed datasets).
+enum class Format { v18, v110 };
 /// Creates (truncates) a file. Throws Error on failure.
-Id create_file(const std::string& path);
+Id create_file(const std::string& path, Format format = Format::v18);
 /// Opens an existing file read-only or read-write.
 Id open_file(const std::string& path, bool writable = false);
 /// Creates a group (parents must exist) / opens one.
@@ -59,14 +62,21 @@ double read_attr_double(hid_t obj, const std::string& name);
 std::int64_t read_attr_int(hid_t obj, const std::string& name);
 std::uint64_t read_attr_uint(hid_t obj, const std::string& name);
 
-/// Writes a contiguous dataset of shape `dims` (row-major). T: double, int32, int64, uint8, uint64.
+/// How a dataset is stored: contiguous (results, read by any tool), or packed: one chunk with the shuffle and
+/// deflate filters and a Fletcher-32 checksum (checkpoints: compact, and a damaged dataset fails to read).
+enum class Storage { contiguous, packed };
+
+/// Writes a dataset of shape `dims` (row-major). T: double, int32, int64, uint8, uint64.
 template <class T>
-void write_dataset(hid_t loc, const std::string& name, const T* data, const std::vector<hsize_t>& dims);
+void write_dataset(hid_t loc, const std::string& name, const T* data, const std::vector<hsize_t>& dims,
+                   Storage storage = Storage::contiguous);
 template <class T>
-void write_dataset(hid_t loc, const std::string& name, const std::vector<T>& data) {
-  write_dataset(loc, name, data.data(), {static_cast<hsize_t>(data.size())});
+void write_dataset(hid_t loc, const std::string& name, const std::vector<T>& data,
+                   Storage storage = Storage::contiguous) {
+  write_dataset(loc, name, data.data(), {static_cast<hsize_t>(data.size())}, storage);
 }
-/// Reads a whole dataset (converted to T); `dims` receives its shape if non-null.
+/// Reads a whole dataset (converted to T); `dims` receives its shape if non-null. A packed dataset whose
+/// checksum fails throws Error saying the file is damaged.
 template <class T>
 std::vector<T> read_dataset(hid_t loc, const std::string& name, std::vector<hsize_t>* dims = nullptr);
 

@@ -18,10 +18,11 @@
 //                    body), xdmf_topology (XDMF "Mixed" polygon list over snapshot vertices), face_body (body of
 //                    each XDMF cell)
 //   root attributes  run_token (uint64, ties the file to its checkpoints), complete (1 once finished)
-//   Series written by the rigid-body runner (io/run_driver): time, step, E_<ledger field> for every EnergyLedger
-//   field, E_stored, E_dissipated, E_balance (= stored + dissipated − work_in).
-//   While running the file is "<name>.part"; it is renamed to <name> when complete.
-//   /profiles/<k>    ridge profiles at requested delta (see scene/ridging): attribute delta; datasets x, top, bottom
+//   Series of every run (run/series_table.hpp): time, step, E_<ledger field> for every EnergyLedger field,
+//   E_stored, E_dissipated, E_balance (= stored + dissipated − work_in).
+//   The file is written in one go when the run completes, as "<name>.part" renamed to <name>.
+//   /profiles/<k>    ridge profiles at requested delta (run/scene_observers.cpp): attributes delta, time, D, W;
+//                    datasets x, top, bottom
 //                    (lines × bins), D, W
 //   /failures        datasets time, [delta (ridging only)], beam, x, y, z, mode (0 tension, 1 shear, 2 mixed), kind
 //                    (0 softening onset, 1 broken), tension_share, shear_share; written for every case with beams

@@ -110,8 +110,6 @@ void write_text_atomically(const std::string& path, const std::string& text) {
 
 }  // namespace
 
-ResultWriter::ResultWriter(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
-
 ResultWriter::ResultWriter(const std::string& final_path, const std::vector<geometry::ConvexPolyhedron>& shapes,
                            const std::vector<std::int32_t>& shape_of_body, std::vector<SeriesColumn> columns,
                            bool write_vertices, bool write_xdmf, std::uint64_t run_token)
@@ -132,53 +130,7 @@ ResultWriter::ResultWriter(const std::string& final_path, const std::vector<geom
   h5::create_group(m.file, layout::kSnapshots);
 }
 
-std::unique_ptr<ResultWriter> ResultWriter::reopen(const std::string& final_path,
-                                                   const std::vector<geometry::ConvexPolyhedron>& shapes,
-                                                   const std::vector<std::int32_t>& shape_of_body,
-                                                   std::vector<SeriesColumn> columns,
-                                                   std::vector<double> snapshot_times, bool write_vertices,
-                                                   bool write_xdmf, std::uint64_t run_token) {
-  auto m = std::make_unique<Impl>();
-  m->final_path = final_path;
-  m->part_path = partial_path(final_path);
-  m->columns = std::move(columns);
-  m->snapshot_times = std::move(snapshot_times);
-  m->write_vertices = write_vertices;
-  m->write_xdmf = write_xdmf && write_vertices;
-  m->token = run_token;
-  m->n_bodies = shape_of_body.size();
-  if (!fs::exists(m->part_path))
-    throw Error("cannot resume: the partial result " + m->part_path +
-                " of the interrupted run is missing (resume with the same --out as the interrupted run)");
-  m->file = h5::open_file(m->part_path, true);
-  if (!h5::has_attr(m->file, "run_token") || h5::read_attr_uint(m->file, "run_token") != run_token)
-    throw Error("cannot resume: " + m->part_path + " belongs to another run than the checkpoint");
-  write_shapes(m->file, shapes, shape_of_body, m->n_world_vertices, m->n_world_faces, m->topology_length,
-               m->body_vertex_offset, false);
-  const std::size_t keep = m->snapshot_times.size();
-  for (const std::string& name : h5::list(m->file, layout::kSnapshots)) {
-    std::size_t k = 0;
-    try {
-      k = std::stoul(name);
-    } catch (const std::exception&) {
-      continue;
-    }
-    if (k >= keep) h5::remove(m->file, std::string(layout::kSnapshots) + "/" + name);
-  }
-  for (std::size_t k = 0; k < keep; ++k)
-    if (!h5::exists(m->file, std::string(layout::kSnapshots) + "/" + std::to_string(k)))
-      throw Error("cannot resume: snapshot " + std::to_string(k) + " is missing from " + m->part_path);
-  return std::unique_ptr<ResultWriter>(new ResultWriter(std::move(m)));
-}
-
 ResultWriter::~ResultWriter() = default;
-
-void ResultWriter::append_series(const std::vector<double>& values) {
-  if (values.size() != impl_->columns.size())
-    throw Error("result series row has " + std::to_string(values.size()) + " values for " +
-                std::to_string(impl_->columns.size()) + " columns");
-  for (std::size_t c = 0; c < values.size(); ++c) impl_->columns[c].values.push_back(values[c]);
-}
 
 void ResultWriter::write_snapshot(const SnapshotView& s) {
   Impl& m = *impl_;
@@ -236,16 +188,10 @@ void ResultWriter::write_group(const GroupData& gd) {
   }
 }
 
-void ResultWriter::flush() {
-  if (impl_->file.valid()) H5Fflush(impl_->file, H5F_SCOPE_GLOBAL);
-}
-
-void ResultWriter::close_partial() { impl_->file.reset(); }
-
-const std::vector<SeriesColumn>& ResultWriter::series() const { return impl_->columns; }
-const std::vector<double>& ResultWriter::snapshot_times() const { return impl_->snapshot_times; }
-double ResultWriter::last_snapshot_time() const {
-  return impl_->snapshot_times.empty() ? -1.0 : impl_->snapshot_times.back();
+void ResultWriter::discard() {
+  impl_->file.reset();
+  std::error_code ec;
+  fs::remove(impl_->part_path, ec);
 }
 
 std::string ResultWriter::xdmf_path(const std::string& final_path) {

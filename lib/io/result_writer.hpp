@@ -1,13 +1,9 @@
 // ridgedem/io/result_writer.hpp — writes the HDF5 result file (layout in io/result_layout.hpp) and its XDMF.
 //
-// Crash safety: everything is written to "<result>.part"; finish() completes /meta and /series, closes the file
-// and renames it to the final name (rename(2) is atomic on one file system), then writes "<result stem>.xdmf"
-// (also through a temporary name). An interrupted run therefore never leaves a file under the final name; its
-// ".part" holds the snapshots written so far and is re-opened by reopen() when the run is resumed from a
-// checkpoint (snapshots beyond the checkpoint are dropped so the resumed file is the uninterrupted one).
-//
-// Series are kept in memory (a few doubles per row) and written at finish(); the checkpoint stores them.
-// Snapshots are written as they come (they can be large) and flushed at every checkpoint.
+// A completed run's results (io/run_record.hpp) are written in one go (io/result_file.hpp) to "<result>.part";
+// finish() completes /meta and /series, closes the file and renames it to the final name (rename(2) is atomic
+// on one file system), then writes "<result stem>.xdmf" (also through a temporary name). No file ever stands
+// under the final name half-written.
 // The XDMF file shows every body as polygon faces (Topology "Mixed", one polygon cell per face) over the
 // world vertex positions stored in each snapshot, as a temporal collection; ParaView's XDMF readers open it.
 #pragma once
@@ -18,6 +14,7 @@
 
 #include "core/particle_state.hpp"
 #include "geometry/convex_polyhedron.hpp"
+#include "io/run_record.hpp"
 
 namespace ridgedem::io {
 
@@ -29,26 +26,6 @@ struct RunMeta {
   int threads = 1;
   std::string case_source;  ///< path of the case file as given
   std::vector<std::pair<std::string, double>> extra;  ///< further numeric /meta attributes (h, ridge_length, ...)
-};
-
-/// A group of float64 datasets with numeric attributes (e.g. /profiles/<k>, /failures), written whole.
-struct GroupData {
-  struct Dataset {
-    std::string name;
-    std::vector<double> values;        ///< row-major
-    std::vector<std::uint64_t> dims;   ///< empty = 1-D of values.size()
-    std::string unit;
-  };
-  std::string path;  ///< absolute, e.g. "/profiles/3"; parents are created
-  std::vector<std::pair<std::string, double>> attrs;
-  std::vector<Dataset> datasets;
-};
-
-/// One scalar series column.
-struct SeriesColumn {
-  std::string name;  ///< e.g. "time", "E_kinetic"
-  std::string unit;  ///< e.g. "s", "J", "1"
-  std::vector<double> values;
 };
 
 /// One snapshot's data (world frame, whole-step values): N bodies.
@@ -71,33 +48,17 @@ class ResultWriter {
   ResultWriter(const std::string& final_path, const std::vector<geometry::ConvexPolyhedron>& shapes,
                const std::vector<std::int32_t>& shape_of_body, std::vector<SeriesColumn> columns,
                bool write_vertices, bool write_xdmf, std::uint64_t run_token);
-  /// Re-opens the ".part" of an interrupted run: checks the token, drops snapshots >= snapshot_times.size(),
-  /// and continues with the given series and snapshot times (from the checkpoint).
-  static std::unique_ptr<ResultWriter> reopen(const std::string& final_path,
-                                              const std::vector<geometry::ConvexPolyhedron>& shapes,
-                                              const std::vector<std::int32_t>& shape_of_body,
-                                              std::vector<SeriesColumn> columns, std::vector<double> snapshot_times,
-                                              bool write_vertices, bool write_xdmf, std::uint64_t run_token);
   ~ResultWriter();
   ResultWriter(const ResultWriter&) = delete;
   ResultWriter& operator=(const ResultWriter&) = delete;
 
-  /// Appends one row; `values` in column order (same length as the columns).
-  void append_series(const std::vector<double>& values);
   void write_snapshot(const SnapshotView& s);
   /// Writes (or replaces) a group of datasets in the partial file.
   void write_group(const GroupData& g);
-  /// Flushes the partial file to disk (called when a checkpoint is written).
-  void flush();
   /// Writes /meta and /series, closes, renames to the final name and writes the XDMF. wall_time_s: total.
   void finish(const RunMeta& meta, double wall_time_s, std::int64_t steps, double dt);
-  /// Closes the partial file and leaves it for a resume (interrupt, instability).
-  void close_partial();
-
-  const std::vector<SeriesColumn>& series() const;
-  const std::vector<double>& snapshot_times() const;
-  std::size_t num_snapshots() const { return snapshot_times().size(); }
-  double last_snapshot_time() const;
+  /// Removes the partial file (a write that failed half-way leaves nothing behind).
+  void discard();
 
   static std::string partial_path(const std::string& final_path) { return final_path + ".part"; }
   /// "<dir>/<stem>.xdmf" for "<dir>/<stem>.h5".
@@ -105,7 +66,6 @@ class ResultWriter {
 
  private:
   struct Impl;
-  explicit ResultWriter(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };
 

@@ -5,7 +5,7 @@
 // (values are stored as float64, so no tolerance); a file of another layout version, a file without the F series,
 // a non-result file and a CSV record without a delta column are refused with a message naming the file and
 // the reason. The CSV force record (header "# ridgedem force record csv 1") is read with its meta. A file written by
-// io::ResultWriter itself (fixed-length UTF-8 string attributes, int64 version) is read back too.
+// io::write_result itself (fixed-length UTF-8 string attributes, int64 version) is read back too.
 #include <hdf5.h>
 
 #include <catch2/catch.hpp>
@@ -14,7 +14,7 @@
 
 #include "io/result_layout.hpp"
 #include "io/result_reader.hpp"
-#include "io/result_writer.hpp"
+#include "io/result_file.hpp"
 
 using namespace ridgedem::io;
 
@@ -152,26 +152,31 @@ TEST_CASE("CSV force records", "[analysis][reader]") {
   for (const char* p : {"reader_ok.csv", "reader_nodelta.csv", "reader_v2.csv", "reader_bad.csv"}) std::remove(p);
 }
 
-TEST_CASE("a file written by io::ResultWriter is read back", "[analysis][reader]") {
+TEST_CASE("a file written by io::write_result is read back", "[analysis][reader]") {
   using namespace ridgedem;
   const std::string path = "reader_writer.h5";
   std::vector<geometry::ConvexPolyhedron> shapes{geometry::ConvexPolyhedron::box(Vec3(0.5, 0.5, 0.1))};
-  std::vector<io::SeriesColumn> cols{{"time", "s", {}}, {"delta", "m", {}}, {"F", "N", {}}};
   {
-    io::ResultWriter w(path, shapes, {0}, cols, false, false, 7);
-    for (int i = 0; i < 5; ++i) w.append_series({0.1 * i, 0.005 * i, 10.0 * i + 0.25});
+    io::RunRecord rec;
+    rec.series = {{"time", "s", {}}, {"delta", "m", {}}, {"F", "N", {}}};
+    for (int i = 0; i < 5; ++i) {
+      rec.series[0].values.push_back(0.1 * i);
+      rec.series[1].values.push_back(0.005 * i);
+      rec.series[2].values.push_back(10.0 * i + 0.25);
+    }
     io::GroupData g;
     g.path = "/profiles/0";
     g.attrs = {{"delta", 0.02}};
     g.datasets = {{"x", {0, 1, 2}, {}, "m"}, {"top", {1, 2, 3, 4, 5, 6}, {2, 3}, "m"},
                   {"bottom", {-1, -2, -3, -4, -5, -6}, {2, 3}, "m"}};
-    w.write_group(g);
+    rec.put_group(g);
     io::RunMeta m;
     m.set = "S1";
     m.seed = 99;
     m.lambda = 1;
     m.case_name = "reader_test";
-    w.finish(m, 1.0, 5, 2e-5);
+    const std::vector<std::int32_t> shape_of_body{0};
+    io::write_result(path, {&shapes, &shape_of_body, false, false, 7}, rec, m, 1.0, 5, 2e-5);
   }
   const auto r = read_result(path);
   CHECK(r.meta.layout_version == ridgedem::io::layout::kLayoutVersion);

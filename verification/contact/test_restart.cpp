@@ -64,7 +64,7 @@ TEST_CASE("contact run resumed from a checkpoint continues bit for bit", "[conta
   integrate::Simulation ref(std::move(ref_vb.sys), sim_params(1e-4));
   for (int k = 0; k < n_before; ++k) ref.step();
 
-  // Checkpoint: what io/run_driver writes (state, integrator checkpoint, term histories).
+  // Checkpoint: what run/run_case writes (state, integrator checkpoint, term histories).
   const ParticleState saved_state = ref.system().state;
   const integrate::SimulationCheckpoint cp = ref.checkpoint();
   const std::vector<std::uint8_t> blob = ref_cm->save_history();

@@ -38,7 +38,7 @@
 #include "io/case_reader.hpp"
 #include "io/hdf5_file.hpp"
 #include "io/result_layout.hpp"
-#include "io/run_driver.hpp"
+#include "run/run_case.hpp"
 #include "integrate/simulation.hpp"
 #include "scene/scene_builder.hpp"
 
@@ -150,12 +150,12 @@ TEST_CASE("a floe driven into a fixed pier: /beams, beam states in snapshots, fa
                    "series_interval = 0.01\nsnapshot_interval = 0.05\nxdmf = false\nvertices = false\n",
                    0.5);
   }
-  io::RunOptions opt;
+  run::RunOptions opt;
   opt.case_path = case_path.string();
   opt.out_path = (dir / "r.h5").string();
   opt.threads = 2;
-  const io::RunReport rep = io::run_case(opt);
-  REQUIRE(rep.status == io::RunReport::Status::completed);
+  const run::RunReport rep = run::run_case(opt);
+  REQUIRE(rep.status == run::RunReport::Status::completed);
 
   h5::Id f = h5::open_file(opt.out_path);
   h5::Id beams = h5::open_group(f, io::layout::kBeams);

@@ -6,15 +6,22 @@
 //      /snapshots/<k> with x (N×3), q (N×4), v, omega, vertices at the sampling times, /shapes, and an XDMF file
 //      that references every snapshot; no ".part" and no checkpoint remain.
 //  (2) A refused case (bad value, or dt above the stable-step estimate) writes nothing at all.
-//  (3) A run stopped after step k (test hook = what SIGINT does) leaves a complete checkpoint and RESULT.h5.part
-//      but no RESULT.h5; resuming from the checkpoint gives a result whose every /series, /snapshots and
+//  (3) A run stopped after step k (test hook = what SIGINT and the wall budget do) leaves a complete checkpoint
+//      and nothing else; resuming from the checkpoint gives a result whose every /series, /snapshots and
 //      /shapes dataset is BIT-IDENTICAL to an uninterrupted run with the same thread count (2 here), for stops
 //      inside and on sampling intervals and with periodic checkpoints on.
 //      A System force term with a history (test term below) is restored from its checkpoint blob: without
 //      the restore the resumed run differs (checked), with it the result is bit-identical.
 //  (5) An InstabilityError (a test term that turns the force non-finite after step 150; the guard checks
-//      every 100 steps) ends the run with Status::unstable, a checkpoint of the last good state (step 100) whose
-//      series stop at that state, no result file and the ".part" kept.
+//      every 100 steps) ends the run with Status::unstable, a checkpoint of the last good state (step 100) in
+//      CP.unstable.h5 whose series stop at that state, no result file, and the last regular checkpoint kept.
+//  (6) The checkpoint alone continues the run: moved to another folder with nothing else, resumed without the
+//      case file into a result in a third folder, in three chunks, the result is bit-identical; the resolved
+//      case (with the --set overrides of the first chunk) is in the checkpoint, so the continuation ends at the
+//      original end. A damaged checkpoint (bytes overwritten inside a dataset) is refused.
+//  (7) Paths and threads are checked before anything runs: --out naming the case file, another non-result file
+//      or a directory, a checkpoint folder that does not exist, a thread count out of range (the same rule for
+//      --threads and run.threads) are refused with the key named and nothing written.
 //  (4) A resume that changes the case (other than run.duration / threads / checkpoint settings) is refused with
 //      the key named.
 // Reference: an uninterrupted run of the same case (the oracle is the code itself: restart must be exact).
@@ -29,13 +36,15 @@
 #include <cstring>
 #include <limits>
 
+#include "common/result_compare.hpp"
 #include "core/error.hpp"
 #include "io/case_reader.hpp"
 #include "io/checkpoint.hpp"
 #include "io/hdf5_file.hpp"
 #include "io/result_layout.hpp"
-#include "io/run_driver.hpp"
 #include "core/force_term.hpp"
+#include "run/run_case.hpp"
+#include "run/run_setup.hpp"
 #include "scene/scene_builder.hpp"
 
 using namespace ridgedem;
@@ -104,8 +113,8 @@ std::string write_case(const TempDir& d, const std::string& text, const std::str
   return d.file(name);
 }
 
-io::RunOptions options(const std::string& case_path, const std::string& out, std::vector<std::string> sets = {}) {
-  io::RunOptions o;
+run::RunOptions options(const std::string& case_path, const std::string& out, std::vector<std::string> sets = {}) {
+  run::RunOptions o;
   o.case_path = case_path;
   o.out_path = out;
   o.overrides = std::move(sets);
@@ -113,37 +122,8 @@ io::RunOptions options(const std::string& case_path, const std::string& out, std
   return o;
 }
 
-/// Every dataset below `group` (recursively) as name -> doubles.
-void collect(hid_t file, const std::string& group, std::map<std::string, std::vector<double>>& out) {
-  for (const auto& name : h5::list(file, group)) {
-    const std::string p = group + "/" + name;
-    H5O_info_t info;
-    H5Oget_info_by_name(file, p.c_str(), &info, H5P_DEFAULT);
-    if (info.type == H5O_TYPE_GROUP) collect(file, p, out);
-    else out[p] = h5::read_dataset<double>(file, p);
-  }
-}
-
-std::map<std::string, std::vector<double>> datasets(const std::string& path) {
-  h5::Id f = h5::open_file(path);
-  std::map<std::string, std::vector<double>> out;
-  for (const char* g : {io::layout::kSeries, io::layout::kSnapshots, io::layout::kShapes}) collect(f, g, out);
-  return out;
-}
-
-void require_identical(const std::string& a, const std::string& b) {
-  const auto da = datasets(a), db = datasets(b);
-  REQUIRE(da.size() == db.size());
-  for (const auto& [name, va] : da) {
-    INFO(name);
-    REQUIRE(db.count(name));
-    const auto& vb = db.at(name);
-    REQUIRE(va.size() == vb.size());
-    std::size_t mismatches = 0;
-    for (std::size_t i = 0; i < va.size(); ++i) mismatches += (va[i] != vb[i]);
-    CHECK(mismatches == 0);
-  }
-}
+std::map<std::string, std::vector<double>> datasets(const std::string& path) { return verify::result_datasets(path); }
+void require_identical(const std::string& a, const std::string& b) { verify::require_identical_results(a, b); }
 
 /// A weak horizontal spring on body 0 whose stiffness depends on how often it has been evaluated: a force term
 /// with a history that must survive a checkpoint (the count is its history blob).
@@ -192,8 +172,8 @@ TEST_CASE("a completed run writes a complete, readable result and nothing else",
   TempDir d;
   const std::string c = write_case(d, kCase);
   const std::string out = d.file("result.h5");
-  const auto r = io::run_case(options(c, out));
-  REQUIRE(r.status == io::RunReport::Status::completed);
+  const auto r = run::run_case(options(c, out));
+  REQUIRE(r.status == run::RunReport::Status::completed);
   CHECK(r.steps == 300);
   CHECK(d.entries() == std::vector<std::string>{"case.toml", "result.h5", "result.xdmf"});
 
@@ -256,11 +236,11 @@ TEST_CASE("a refused case writes nothing", "[io][result]") {
   TempDir d;
   const std::string c = write_case(d, kCase);
   const std::string out = d.file("result.h5");
-  CHECK_THROWS_AS(io::run_case(options(c, out, {"run.duration=-1"})), InputError);
-  CHECK_THROWS_AS(io::run_case(options(c, out, {"body[0].colour=1"})), InputError);
+  CHECK_THROWS_AS(run::run_case(options(c, out, {"run.duration=-1"})), InputError);
+  CHECK_THROWS_AS(run::run_case(options(c, out, {"body[0].colour=1"})), InputError);
   // dt far above the heave mode's stable step (~0.4 s): refused by the integrator before any output
   try {
-    io::run_case(options(c, out, {"run.dt=2.0", "run.duration=10"}));
+    run::run_case(options(c, out, {"run.dt=2.0", "run.duration=10"}));
     FAIL("accepted");
   } catch (const InputError& e) {
     CHECK(e.key == "run.dt");
@@ -272,7 +252,7 @@ TEST_CASE("an interrupted run resumes bit for bit", "[io][checkpoint]") {
   TempDir d;
   const std::string c = write_case(d, kCase);
   const std::string ref = d.file("reference.h5");
-  REQUIRE(io::run_case(options(c, ref)).status == io::RunReport::Status::completed);
+  REQUIRE(run::run_case(options(c, ref)).status == run::RunReport::Status::completed);
 
   // stop inside a sampling interval (137), on a series sample (150) and on a snapshot (250), with and
   // without periodic checkpoints
@@ -282,21 +262,21 @@ TEST_CASE("an interrupted run resumes bit for bit", "[io][checkpoint]") {
       const std::string sets = "output.checkpoint_every=" + std::to_string(every);
       auto o = options(c, out, {sets});
       o.interrupt_after_steps = k;
-      const auto r1 = io::run_case(o);
-      REQUIRE(r1.status == io::RunReport::Status::interrupted);
+      const auto r1 = run::run_case(o);
+      REQUIRE(r1.status == run::RunReport::Status::unfinished);
       CHECK(r1.steps == k);
       CHECK_FALSE(fs::exists(out));
-      CHECK(fs::exists(out + ".part"));
+      CHECK_FALSE(fs::exists(out + ".part"));
       REQUIRE(fs::exists(r1.checkpoint_path));
-      CHECK(r1.checkpoint_path == io::default_checkpoint_path(out));
+      CHECK(r1.checkpoint_path == run::default_checkpoint_path(out));
       const auto cp = io::read_checkpoint(r1.checkpoint_path);
       CHECK(cp.sim.step == k);
       CHECK(cp.threads == 2);
 
       auto o2 = options(c, out, {sets});
       o2.resume_path = r1.checkpoint_path;
-      const auto r2 = io::run_case(o2);
-      REQUIRE(r2.status == io::RunReport::Status::completed);
+      const auto r2 = run::run_case(o2);
+      REQUIRE(r2.status == run::RunReport::Status::completed);
       CHECK(r2.steps == 300);
       CHECK(fs::exists(out));
       CHECK_FALSE(fs::exists(out + ".part"));
@@ -314,27 +294,42 @@ TEST_CASE("a resume must continue the same case", "[io][checkpoint]") {
   const std::string out = d.file("run.h5");
   auto o = options(c, out);
   o.interrupt_after_steps = 100;
-  const auto r1 = io::run_case(o);
-  REQUIRE(r1.status == io::RunReport::Status::interrupted);
+  const auto r1 = run::run_case(o);
+  REQUIRE(r1.status == run::RunReport::Status::unfinished);
 
   auto o2 = options(c, out, {"body[0].density=900"});
   o2.resume_path = r1.checkpoint_path;
   try {
-    io::run_case(o2);
+    run::run_case(o2);
     FAIL("accepted");
   } catch (const InputError& e) {
     CHECK(e.key == "body[0].density");
   }
-  auto o3 = options(c, d.file("elsewhere.h5"));
+  // only run.duration, run.threads and output.checkpoint_* may be set on a resume, and the duration not below
+  // the time reached
+  auto o3 = options("", out, {"water.density=1020"});
   o3.resume_path = r1.checkpoint_path;
-  CHECK_THROWS_AS(io::run_case(o3), InputError);
-  CHECK_FALSE(fs::exists(d.file("elsewhere.h5")));
+  try {
+    run::run_case(o3);
+    FAIL("accepted");
+  } catch (const InputError& e) {
+    CHECK(e.key == "water.density");
+  }
+  auto o5 = options("", out, {"run.duration=0.05"});
+  o5.resume_path = r1.checkpoint_path;
+  try {
+    run::run_case(o5);
+    FAIL("accepted");
+  } catch (const InputError& e) {
+    CHECK(e.key == "run.duration");
+  }
+  CHECK_FALSE(fs::exists(out));
 
   // extending the duration is allowed and continues the same trajectory
   auto o4 = options(c, out, {"run.duration=0.35"});
   o4.resume_path = r1.checkpoint_path;
-  const auto r4 = io::run_case(o4);
-  REQUIRE(r4.status == io::RunReport::Status::completed);
+  const auto r4 = run::run_case(o4);
+  REQUIRE(r4.status == run::RunReport::Status::completed);
   CHECK(r4.steps == 350);
 }
 
@@ -344,7 +339,7 @@ TEST_CASE("force-term histories are checkpointed and restored", "[io][checkpoint
   const std::string ref = d.file("reference.h5");
   auto o = options(c, ref);
   o.add_terms = [](integrate::System& s) { s.terms.push_back(std::make_unique<CountingSpring>()); };
-  REQUIRE(io::run_case(o).status == io::RunReport::Status::completed);
+  REQUIRE(run::run_case(o).status == run::RunReport::Status::completed);
 
   for (const bool restore : {true, false}) {
     DYNAMIC_SECTION("restore " << restore) {
@@ -352,15 +347,15 @@ TEST_CASE("force-term histories are checkpointed and restored", "[io][checkpoint
       auto o1 = options(c, out);
       o1.add_terms = o.add_terms;
       o1.interrupt_after_steps = 123;
-      const auto r1 = io::run_case(o1);
-      REQUIRE(r1.status == io::RunReport::Status::interrupted);
+      const auto r1 = run::run_case(o1);
+      REQUIRE(r1.status == run::RunReport::Status::unfinished);
       const auto cp = io::read_checkpoint(r1.checkpoint_path);
       REQUIRE(cp.terms.size() == 1);
       CHECK(cp.terms[0].name == "counting_spring");
       auto o2 = options(c, out);
       o2.add_terms = [restore](integrate::System& s) { s.terms.push_back(std::make_unique<CountingSpring>(restore)); };
       o2.resume_path = r1.checkpoint_path;
-      REQUIRE(io::run_case(o2).status == io::RunReport::Status::completed);
+      REQUIRE(run::run_case(o2).status == run::RunReport::Status::completed);
       const auto a = datasets(out), b = datasets(ref);
       if (restore) {
         require_identical(out, ref);
@@ -375,23 +370,153 @@ TEST_CASE("an instability leaves a checkpoint of the last good state and no resu
   TempDir d;
   const std::string c = write_case(d, kCase);
   const std::string out = d.file("run.h5");
-  auto o = options(c, out);
+  auto o = options(c, out, {"output.checkpoint_every=60"});
   o.add_terms = [](integrate::System& s) { s.terms.push_back(std::make_unique<Blowup>(150)); };
-  const auto r = io::run_case(o);
-  REQUIRE(r.status == io::RunReport::Status::unstable);
+  const auto r = run::run_case(o);
+  REQUIRE(r.status == run::RunReport::Status::unstable);
   INFO(r.message);
   CHECK(r.message.find("last good state") != std::string::npos);
   CHECK_FALSE(fs::exists(out));
-  CHECK(fs::exists(out + ".part"));
+  CHECK_FALSE(fs::exists(out + ".part"));
   REQUIRE(fs::exists(r.checkpoint_path));
+  CHECK(r.checkpoint_path == run::unstable_checkpoint_path(run::default_checkpoint_path(out)));
   const auto cp = io::read_checkpoint(r.checkpoint_path);
   CHECK(cp.reason == "instability");
   CHECK(cp.sim.step == 100);
   for (const auto& x : cp.state.force) CHECK(std::isfinite(x.z()));
-  REQUIRE(!cp.series.empty());
-  CHECK(cp.series.front().values.size() == 11);  // t = 0 .. 0.1
-  CHECK(cp.series.front().values.back() <= cp.sim.time);
-  CHECK(cp.snapshot_times.size() == 3);          // t = 0, 0.05, 0.1
+  REQUIRE(!cp.record.series.empty());
+  CHECK(cp.record.series.front().values.size() == 11);  // t = 0 .. 0.1
+  CHECK(cp.record.series.front().values.back() <= cp.sim.time);
+  CHECK(cp.record.snapshots.size() == 3);                // t = 0, 0.05, 0.1
+  // the last regular checkpoint (step 120) is kept as it was
+  const auto regular = io::read_checkpoint(run::default_checkpoint_path(out));
+  CHECK(regular.reason == "periodic");
+  CHECK(regular.sim.step == 120);
+  // a non-finite state is never written as a checkpoint
+  io::Checkpoint bad = regular;
+  bad.state.x[0].x() = std::numeric_limits<double>::quiet_NaN();
+  CHECK_THROWS_AS(io::write_checkpoint(run::default_checkpoint_path(out), bad), Error);
+  CHECK(io::read_checkpoint(run::default_checkpoint_path(out)).sim.step == 120);
+}
+
+/// Byte address of the first chunk of a packed dataset in the file (to damage it on purpose).
+haddr_t chunk_address(const std::string& file, const std::string& dataset) {
+  h5::Id f = h5::open_file(file);
+  h5::Id ds(H5Dopen2(f, dataset.c_str(), H5P_DEFAULT));
+  const hsize_t offset[2] = {0, 0};
+  unsigned mask = 0;
+  haddr_t addr = 0;
+  hsize_t size = 0;
+  REQUIRE(H5Dget_chunk_info_by_coord(ds, offset, &mask, &addr, &size) >= 0);
+  REQUIRE(size > 8);
+  return addr + size / 2;
+}
+
+TEST_CASE("the checkpoint alone continues the run, in any folder and in chunks", "[io][checkpoint]") {
+  TempDir d;
+  const std::string c = write_case(d, kCase);
+  // reference: uninterrupted, with an override (the checkpoint must carry it)
+  const std::vector<std::string> sets = {"run.duration=0.25"};
+  const std::string ref = d.file("reference.h5");
+  REQUIRE(run::run_case(options(c, ref, sets)).status == run::RunReport::Status::completed);
+
+  // chunk 1: from the case; stops at step 70
+  fs::create_directories(d.path / "a");
+  auto o1 = options(c, d.file("a/run.h5"), sets);
+  o1.interrupt_after_steps = 70;
+  const auto r1 = run::run_case(o1);
+  REQUIRE(r1.status == run::RunReport::Status::unfinished);
+  CHECK(r1.message.find("continue with: ridgedem run --resume") != std::string::npos);
+  CHECK(d.entries() == std::vector<std::string>{"a", "case.toml", "reference.h5", "reference.xdmf"});
+
+  // move the checkpoint alone to another folder; chunk 2 resumes it there without the case, to step 160
+  fs::create_directories(d.path / "b");
+  const std::string moved = d.file("b/moved.h5");
+  fs::rename(r1.checkpoint_path, moved);
+  fs::remove_all(d.path / "a");
+  auto o2 = options("", "", {});
+  o2.resume_path = moved;
+  o2.interrupt_after_steps = 160;
+  const auto r2 = run::run_case(o2);
+  REQUIRE(r2.status == run::RunReport::Status::unfinished);
+  CHECK(r2.checkpoint_path == fs::absolute(moved).string());
+
+  // chunk 3: into a result in a third folder; ends at the original end (0.25 s) and removes the checkpoint
+  fs::create_directories(d.path / "c");
+  auto o3 = options("", d.file("c/final.h5"), {});
+  o3.resume_path = moved;
+  const auto r3 = run::run_case(o3);
+  REQUIRE(r3.status == run::RunReport::Status::completed);
+  CHECK(r3.steps == 250);
+  CHECK_FALSE(fs::exists(moved));
+  require_identical(d.file("c/final.h5"), ref);
+}
+
+TEST_CASE("a damaged checkpoint is refused", "[io][checkpoint]") {
+  TempDir d;
+  const std::string c = write_case(d, kCase);
+  auto o = options(c, d.file("run.h5"));
+  o.interrupt_after_steps = 100;
+  const auto r = run::run_case(o);
+  REQUIRE(r.status == run::RunReport::Status::unfinished);
+  const std::string ckp = r.checkpoint_path;
+  REQUIRE_NOTHROW(io::read_checkpoint(ckp));
+  const haddr_t at = chunk_address(ckp, "/state/x");
+  {
+    std::fstream f(ckp, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(static_cast<std::streamoff>(at));
+    const char junk[4] = {'\x5a', '\x5a', '\x5a', '\x5a'};
+    f.write(junk, sizeof junk);
+  }
+  try {
+    io::read_checkpoint(ckp);
+    FAIL("a damaged checkpoint was read");
+  } catch (const Error& e) {
+    CHECK(std::string(e.what()).find("damaged") != std::string::npos);
+  }
+  auto o2 = options("", d.file("run.h5"));
+  o2.resume_path = ckp;
+  CHECK_THROWS_AS(run::run_case(o2), Error);
+  CHECK_FALSE(fs::exists(d.file("run.h5")));
+}
+
+TEST_CASE("paths and thread counts are checked before anything runs", "[io][result]") {
+  TempDir d;
+  const std::string c = write_case(d, kCase);
+  const auto refused_key = [&](run::RunOptions o) {
+    try {
+      run::run_case(o);
+    } catch (const InputError& e) {
+      return e.key;
+    }
+    return std::string("(accepted)");
+  };
+  const std::string before = [&] { std::ifstream i(c); std::stringstream ss; ss << i.rdbuf(); return ss.str(); }();
+  CHECK(refused_key(options(c, c)) == "--out");  // the case itself
+  std::ifstream i(c);
+  std::stringstream now;
+  now << i.rdbuf();
+  CHECK(now.str() == before);
+  std::ofstream(d.file("notes.txt")) << "mine";
+  CHECK(refused_key(options(c, d.file("notes.txt"))) == "--out");
+  fs::create_directories(d.path / "folder");
+  CHECK(refused_key(options(c, d.file("folder"))) == "--out");
+  CHECK(refused_key(options(c, d.file("missing/r.h5"))) == "--out");
+  auto o = options(c, d.file("r.h5"));
+  o.checkpoint_path = d.file("missing/cp.h5");
+  CHECK(refused_key(o) == "--checkpoint");
+  CHECK(refused_key(options(c, d.file("r.h5"), {"output.checkpoint_file=\"missing/cp.h5\""})) == "output.checkpoint_file");
+  auto t = options(c, d.file("r.h5"));
+  t.threads = 5000;
+  CHECK(refused_key(t) == "--threads");
+  CHECK(refused_key(options(c, d.file("r.h5"), {"run.threads=5000"})) == "run.threads");
+  std::vector<std::string> warnings;
+  CHECK(run::apply_threads(0, "--threads", warnings) >= 1);  // 0 = all cores, for both spellings
+  CHECK(warnings.empty());
+  run::apply_threads(4096, "--threads", warnings);
+  CHECK(warnings.size() == 1);  // more threads than cores: warned
+  run::apply_threads(2, "--threads", warnings);
+  CHECK(d.entries() == std::vector<std::string>{"case.toml", "folder", "notes.txt"});
 }
 
 TEST_CASE("bodies are placed by anchor and orientation (box, prism, OBJ)", "[io][scene]") {
