@@ -15,6 +15,7 @@
 #include "io/checkpoint.hpp"
 #include "io/result_file.hpp"
 #include "run/checkpoint_policy.hpp"
+#include "run/ledger_monitor.hpp"
 #include "run/progress_reporter.hpp"
 #include "run/run_setup.hpp"
 #include "run/sampler.hpp"
@@ -166,9 +167,12 @@ RunReport run_case(const RunOptions& opt) {
   std::vector<const Observer*> describers;
   for (const auto& o : so.observers) describers.push_back(o.get());
   ProgressReporter progress(opt.progress, duration, describers);
+  // The ledger monitor checks on the guard's schedule, after the sampler has taken the run's first row.
+  LedgerMonitor ledger(spec.run.ledger_tolerance, integrate::GuardParams{}.interval);
   std::vector<Observer*> observers;
   for (const auto& o : so.observers) observers.push_back(o.get());
   observers.push_back(&sampler);
+  observers.push_back(&ledger);
   observers.push_back(&policy);
   observers.push_back(&progress);
 

@@ -147,13 +147,13 @@ class RidgingObserver final : public Observer {
   }
   void finish(const integrate::Simulation& sim, io::RunRecord&, io::RunMeta& meta) override {
     const auto& p = rs_.params;
-    meta.extra = {{io::layout::kAttrH, p.h},
+    meta.extra.insert(meta.extra.end(), {{io::layout::kAttrH, p.h},
                   {io::layout::kAttrRidgeLength, p.floe_width},
                   {io::layout::kAttrRigidThickness, p.rigid_thickness},
                   {"velocity", p.velocity},
                   {"cell_size", p.cell_size},
                   {"particles", static_cast<double>(particles_)},
-                  {"beams", static_cast<double>(rs_.n_beams)}};
+                  {"beams", static_cast<double>(rs_.n_beams)}});
   }
   void describe(const integrate::Simulation& sim, Progress& p) const override {
     p.values.push_back({"delta", probe_.delta(sim.time())});
@@ -207,8 +207,8 @@ class FloeMeta final : public Observer {
  public:
   FloeMeta(std::size_t particles, std::size_t floes, std::size_t beams) : p_(particles), f_(floes), b_(beams) {}
   void finish(const integrate::Simulation&, io::RunRecord&, io::RunMeta& meta) override {
-    meta.extra = {{"particles", static_cast<double>(p_)}, {"floes", static_cast<double>(f_)},
-                  {"beams", static_cast<double>(b_)}};
+    meta.extra.insert(meta.extra.end(), {{"particles", static_cast<double>(p_)}, {"floes", static_cast<double>(f_)},
+                                         {"beams", static_cast<double>(b_)}});
   }
 
  private:

@@ -579,6 +579,12 @@ Schema make_schema() {
     k.push_back(sf);
     k.push_back(typed(ValueType::boolean, "run", "allow_unstable", false,
                       "run even if dt exceeds the stable-step estimate (otherwise the case is refused)"));
+    // 2 %: stable runs of cases/mini (auto step and 2.1x it) drift by -0.3 ... -0.9 % (numerical dissipation, never
+    // above 0), the first unstable step (3.2e-4 s) by +2 % within 0.015 s and up to +62 % (lib/MODEL.md §6).
+    KeyDef lt = number("run", "ledger_tolerance", 0.02, "", kNone,
+                      "stop a run whose energy ledger has made up more than this share of the energy put in "
+                      "(H(t) - H(0) > tol (work_in + initial stored energy)); 0 = off");
+    k.push_back(unscaled(nonneg(lt)));
     KeyDef d = number("run", "duration", Value{}, "s", kTime, "simulated time to run");
     k.push_back(positive(d));
     KeyDef seed = typed(ValueType::integer, "run", "seed", std::int64_t{0}, "seed of every random choice of the set-up");

@@ -23,6 +23,7 @@ struct RunSpec {
   std::optional<double> dt;  ///< [s]; nullopt = "auto"
   double dt_safety = 0.8;
   bool allow_unstable = false;
+  double ledger_tolerance = 0.0;  ///< from the schema (run.ledger_tolerance)
   double duration = 0.0;     ///< [s]
   std::uint64_t seed = 0;
   int threads = 0;           ///< 0 = OpenMP default

@@ -1,0 +1,53 @@
+// ridgedem/run/ledger_monitor.cpp — see ledger_monitor.hpp.
+#include "run/ledger_monitor.hpp"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "core/error.hpp"
+
+namespace ridgedem::run {
+namespace {
+
+double first(const io::RunRecord& r, const char* name) {
+  for (const auto& c : r.series)
+    if (c.name == name && !c.values.empty()) return c.values.front();
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+}  // namespace
+
+double LedgerMonitor::closure(const integrate::Simulation& sim, const io::RunRecord& r) {
+  const EnergyLedger e = sim.ledger();
+  const double H0 = first(r, "E_balance");
+  const double S0 = std::abs(first(r, "E_kinetic")) + std::abs(first(r, "E_beam_elastic")) +
+                    std::abs(first(r, "E_contact_elastic"));
+  const double put_in = e.work_in + S0;
+  // Round-off floor: 1e-9 of the potentials (their datum is arbitrary, their round-off is not).
+  const double floor = 1e-9 * (std::abs(e.gravity_potential) + std::abs(e.buoyancy_potential));
+  if (!std::isfinite(H0) || !(put_in > floor)) return std::numeric_limits<double>::quiet_NaN();
+  return (e.stored() + e.dissipated() - e.work_in - H0) / put_in;
+}
+
+Action LedgerMonitor::after_step(const integrate::Simulation& sim, io::RunRecord& r) {
+  if (tol_ <= 0.0 || interval_ <= 0 || sim.step_index() % interval_ != 0) return Action::none;
+  const double c = closure(sim, r);
+  if (std::isfinite(c) && c > tol_) {
+    std::ostringstream m;
+    m.precision(3);
+    m << "instability at t = " << sim.time() << " s (step " << sim.step_index() << ", dt = " << sim.dt()
+      << " s): the energy ledger drifted by " << 100.0 * c << " % of the energy put in (run.ledger_tolerance = "
+      << 100.0 * tol_ << " %); an explicit step beyond the stability limit makes up energy that fracture can "
+         "absorb without a runaway — reduce run.dt";
+    throw InstabilityError(m.str());
+  }
+  return Action::none;
+}
+
+void LedgerMonitor::finish(const integrate::Simulation& sim, io::RunRecord& r, io::RunMeta& meta) {
+  const double c = closure(sim, r);
+  meta.extra.push_back({"ledger_closure", std::isfinite(c) ? c : 0.0});
+}
+
+}  // namespace ridgedem::run

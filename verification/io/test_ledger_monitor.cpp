@@ -1,0 +1,57 @@
+// Rung `io` — the ledger monitor stops a run whose lattice is unstable but breaks itself (run/ledger_monitor.hpp).
+//
+// Claim: cases/mini (257 particles, beams with cohesive softening) at dt = 3.2e-4 s — about 2.8x its auto step and
+// beyond the measured limit — is stopped as unstable within its first 100 steps (the ledger makes up ~60 % of
+// the energy put in) although no particle runs away; with the monitor off (run.ledger_tolerance = 0) the same
+// run completes without a word, which is the defect this guards against. At 2.4e-4 s (2.1x the auto step, still
+// stable: its ledger drifts only negatively) the run completes and its /meta ledger_closure is below the 2 %
+// default. Reference: the energy ledger itself (H = stored + dissipated − work_in must stay constant).
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <filesystem>
+
+#include "core/error.hpp"
+#include "io/hdf5_file.hpp"
+#include "io/result_layout.hpp"
+#include "run/run_case.hpp"
+
+using namespace ridgedem;
+namespace fs = std::filesystem;
+
+namespace {
+run::RunReport run_mini(const fs::path& out, const std::string& dt, const std::string& tol) {
+  run::RunOptions o;
+  o.case_path = std::string(RIDGEDEM_SOURCE_DIR) + "/cases/mini/case.toml";
+  o.overrides = {"run.dt=" + dt, "run.allow_unstable=true", "run.duration=0.1", "run.ledger_tolerance=" + tol,
+                 "output.snapshot_interval=0"};
+  o.out_path = out.string();
+  o.threads = 2;
+  return run::run_case(o);
+}
+}  // namespace
+
+TEST_CASE("an unstable lattice that fracture caps is stopped by its ledger", "[io][stability]") {
+  const fs::path dir = fs::temp_directory_path() / ("ridgedem_ledger_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+
+  const auto unstable = run_mini(dir / "a.h5", "3.2e-4", "0.02");
+  REQUIRE(unstable.status == run::RunReport::Status::unstable);
+  CHECK(unstable.message.find("energy ledger drifted") != std::string::npos);
+  CHECK(unstable.steps <= 100);
+  CHECK_FALSE(fs::exists(dir / "a.h5"));
+
+  const auto unguarded = run_mini(dir / "b.h5", "3.2e-4", "0");  // the old behaviour: the runaway test is silent
+  CHECK(unguarded.status == run::RunReport::Status::completed);
+
+  const auto stable = run_mini(dir / "c.h5", "2.4e-4", "0.02");
+  REQUIRE(stable.status == run::RunReport::Status::completed);
+  io::h5::Id f = io::h5::open_file((dir / "c.h5").string());
+  io::h5::Id meta = io::h5::open_group(f, io::layout::kMeta);
+  const double closure = io::h5::read_attr_double(meta, "ledger_closure");
+  INFO("ledger closure " << closure);
+  CHECK(closure < 0.02);
+  CHECK(closure > -0.05);  // numerical dissipation of the damped lattice: a few per cent at most
+  fs::remove_all(dir);
+}
