@@ -1,4 +1,4 @@
-// bench/bench_contact.cpp — the standard polyhedral-contact throughput scene (/work/shared/bench/README.md):
+// bench/bench_contact.cpp — the standard polyhedral-contact throughput scene (bench/data/README.md):
 // 512 or 2048 Voronoi cells in six fixed walls, volume_linear k = 1e8 N/m^3, tangential spring, mu = tan 0.5,
 // dt = 1e-4 s, density 2600 kg/m^3, g = 9.81 m/s^2. After 300 warm-up steps, times whole Simulation steps
 // (broad phase, narrow phase, force law, gather, integration) with 1 and 2 OpenMP threads.
@@ -18,7 +18,7 @@ static void BM_VoronoiBox(benchmark::State& st) {
   const int cells = static_cast<int>(st.range(0));
   const int threads = static_cast<int>(st.range(1));
   omp_set_num_threads(threads);
-  const std::string path = std::string(RIDGEDEM_SHARED_DIR) + "/bench/voronoi-box-" + std::to_string(cells) + ".obj";
+  const std::string path = std::string(RIDGEDEM_DATA_DIR) + "/voronoi-box-" + std::to_string(cells) + ".obj";
   auto vb = verify::make_voronoi_box(path, verify::voronoi_box_params());
   auto* cm = vb.contact;
   integrate::Simulation sim(std::move(vb.sys), verify::sim_params(1e-4));

@@ -37,7 +37,7 @@ function(ridgedem_rung)
   endif()
   target_include_directories(${R_NAME} PRIVATE ${PROJECT_SOURCE_DIR}/verification)
   target_compile_definitions(${R_NAME} PRIVATE RIDGEDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                                RIDGEDEM_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+                                                RIDGEDEM_DATA_DIR="${PROJECT_SOURCE_DIR}/bench/data")
   if(R_SLOW AND RIDGEDEM_SKIP_SLOW)
     return()
   endif()

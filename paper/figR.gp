@@ -5,7 +5,8 @@
 # phase II taken from δ = 4 m as the paper does for Fig. 7 (40 m at full scale; the automatic criterion,
 # slope < 0.15 × the initial slope, is not met by δ = 10 m: F keeps rising slowly); (b) the slope of the running mean on 2 m intervals (the paper's 20 m / λ).
 # Data: data/S1-periodic-narrow/ (records.csv, set_mean.csv, intervals.csv, phase.gp), written by
-#   ridgedem analyze /work/runs/S1p/s1/result.h5 /work/runs/S1p/s2/result.h5 --phase-start 4 --out paper/data/S1-periodic-narrow
+#   ridgedem analyze RUNS/s1/result.h5 RUNS/s2/result.h5 (RUNS: the run folder; the data files
+#   record the absolute paths of the original runs as provenance) --phase-start 4 --out paper/data/S1-periodic-narrow
 # (validation/lab-S1-periodic-narrow/README.md has the run commands, binary, wall times).
 name = 'figR'; wcm = 17.0; hcm = 7.0
 load 'common.gp'

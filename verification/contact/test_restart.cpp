@@ -25,7 +25,7 @@ using namespace ridgedem;
 using namespace ridgedem::verify;
 
 namespace {
-const std::string kObj = std::string(RIDGEDEM_SHARED_DIR) + "/bench/voronoi-box-512.obj";
+const std::string kObj = std::string(RIDGEDEM_DATA_DIR) + "/voronoi-box-512.obj";
 
 contact::ContactParams restart_params() {
   contact::ContactParams p;

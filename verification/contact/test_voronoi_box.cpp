@@ -1,5 +1,5 @@
 // needs: overlap integrate
-// Rung `contact` — the 512-cell Voronoi box (the benchmark scene, /work/shared/bench/README.md) runs stably.
+// Rung `contact` — the 512-cell Voronoi box (the benchmark scene, bench/data/README.md) runs stably.
 //
 // Claim: 1000 steps (0.1 s; 2000+ in bench/bench_contact; kept at 1000 so the test stays < 60 s on a loaded
 // 2-core machine: ~90 % of the time is the narrow phase) of the undamped volume_linear pile in six fixed walls at dt = 1e-4 s stay
@@ -22,7 +22,7 @@ using namespace ridgedem;
 using namespace ridgedem::verify;
 
 namespace {
-const std::string kObj = std::string(RIDGEDEM_SHARED_DIR) + "/bench/voronoi-box-512.obj";
+const std::string kObj = std::string(RIDGEDEM_DATA_DIR) + "/voronoi-box-512.obj";
 }
 
 TEST_CASE("voronoi box of 512 cells runs stably for 1000 steps", "[contact][voronoi]") {

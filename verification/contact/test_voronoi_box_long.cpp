@@ -1,7 +1,7 @@
 // needs: overlap integrate
 // Rung `contact`, label `long` (not in CI) — the 512-cell Voronoi box runs stably for thousands of steps.
 //
-// Claim: the benchmark scene of /work/shared/bench/README.md (undamped volume_linear pile in six fixed walls,
+// Claim: the benchmark scene of bench/data/README.md (undamped volume_linear pile in six fixed walls,
 // dt = 1e-4 s) runs 5000 steps (0.5 s) stably: the instability guard (finite state; H = stored + dissipated not
 // growing without a source) never fires, every centroid stays in the box, no overlap exceeds 2 % of the
 // smallest cell volume, and the pile stays compact (kinetic energy < 10 % of m g H). Same checks and reasons as
@@ -17,7 +17,7 @@ using namespace ridgedem;
 using namespace ridgedem::verify;
 
 TEST_CASE("voronoi box of 512 cells runs stably for 5000 steps", "[contact][voronoi][long]") {
-  auto vb = make_voronoi_box(std::string(RIDGEDEM_SHARED_DIR) + "/bench/voronoi-box-512.obj", voronoi_box_params());
+  auto vb = make_voronoi_box(std::string(RIDGEDEM_DATA_DIR) + "/voronoi-box-512.obj", voronoi_box_params());
   const Vec3 lo = vb.lo, hi = vb.hi;
   auto* cm = vb.contact;
   const std::size_t n = vb.cells;

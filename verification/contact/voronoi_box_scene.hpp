@@ -1,5 +1,5 @@
 // verification/contact/voronoi_box_scene.hpp — the standard polyhedral-contact throughput scene of
-// /work/shared/bench/README.md: the Voronoi cells of voronoi-box-<n>.obj inside six fixed walls (the box
+// bench/data/README.md: the Voronoi cells of voronoi-box-<n>.obj inside six fixed walls (the box
 // faces), gravity 9.81 m/s^2, density 2600 kg/m^3, volume_linear law k = 1e8 N/m^3, tangential spring with
 // Coulomb friction tan(0.5 rad), dt = 1e-4 s. Shared by the `contact` rung and bench/bench_contact.cpp.
 #pragma once

@@ -1,7 +1,7 @@
 // Rung `geometry` — import of convex polyhedra from a multi-object Wavefront OBJ, with noise repair.
 //
 // Claims and references:
-//  1. The shared benchmark files (../shared/bench/voronoi-box-{512,2048}.obj, README there) import completely:
+//  1. The benchmark files (bench/data/voronoi-box-{512,2048}.obj, bench/data/README.md) import completely:
 //     512 / 2048 bodies, each a valid ConvexPolyhedron. Their cells tile the box [0,8a]³ / [0,16a]²×[0,8a]
 //     (a = 0.15 m) and each is scaled by s = 1.003 about its vertex mean, so Σ V = s³ V_box exactly (a similarity
 //     scales volume by s³). Tolerance: the file rounds coordinates to 1e-9 m (|δ| ≤ 5e-10 m per coordinate, so a
@@ -37,7 +37,7 @@ using namespace ridgedem;
 using namespace ridgedem::geometry;
 
 namespace {
-const std::string kBench = std::string(RIDGEDEM_SHARED_DIR) + "/bench/";
+const std::string kBench = std::string(RIDGEDEM_DATA_DIR) + "/";
 
 double surface_area(const ConvexPolyhedron& p) {
   double s = 0.0;
