@@ -1,6 +1,7 @@
 # ridgedem_module(NAME [DEPS dep...] [PUBLIC_LIBS lib...])
 #   One static library per lib/ folder (ridgedem_<NAME>), sources globbed from that folder. Link dependencies
-#   encode the one-way import rule: core <- geometry <- {bonds, contact, hydro} <- integrate <- scene <- {io, analysis} <- cli.
+#   encode the one-way import rule: core <- geometry <- {bonds, contact, hydro} <- integrate <- scene <- io <- run <- cli,
+#   analysis beside run (reads core, geometry, scene, io). The `layout` rung checks the #includes against it.
 function(ridgedem_module NAME)
   cmake_parse_arguments(M "" "" "DEPS;PUBLIC_LIBS;PRIVATE_LIBS" ${ARGN})
   file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
