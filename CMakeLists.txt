@@ -36,12 +36,8 @@ if(NOT tomlplusplus_FOUND)
   find_path(TOMLPP_INCLUDE_DIR toml++/toml.h REQUIRED)
 endif()
 
-# Commit id for `ridgedem info` and result metadata.
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
-                OUTPUT_VARIABLE RIDGEDEM_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT RIDGEDEM_GIT_COMMIT)
-  set(RIDGEDEM_GIT_COMMIT "unknown")
-endif()
+# Commit id for `ridgedem info` and result metadata: stamped at build time (lib/CMakeLists.txt).
+find_package(Git QUIET)
 
 add_subdirectory(lib)
 

@@ -4,7 +4,7 @@
 
 namespace ridgedem::build_info {
 const char* version();   ///< semantic version of the project, e.g. "0.1.0"
-const char* commit();    ///< short git commit at configure time, or "unknown"
+const char* commit();    ///< short git commit (12 hex) of the source at build time, or "unknown"
 const char* compiler();  ///< compiler id and version
 const char* build_type();
 int eigen_version_major();
