@@ -19,6 +19,7 @@
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
+#include <chrono>
 #include <ctime>
 #include <cstdlib>
 #include <map>
@@ -90,15 +91,17 @@ void BM_Step(benchmark::State& st) {
   const double n = static_cast<double>(b.sim->system().state.size());
   double steps = 0;
   const double c0 = cpu_seconds();
+  const auto t0 = std::chrono::steady_clock::now();
   for (auto _ : st) {
     b.sim->step();
     steps += 1;
   }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double cpu = cpu_seconds() - c0;
   common_counters(st, b);
   st.counters["cpu_us_per_pstep"] = 1e6 * cpu / (steps * n);
-  st.counters["us_per_pstep"] =
-      benchmark::Counter(steps * n * 1e-6, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  // A plain number in µs (an inverted rate counter would be printed in seconds).
+  st.counters["us_per_pstep"] = 1e6 * wall / (steps * n);
   omp_set_num_threads(omp_get_num_procs());
 }
 

@@ -10,9 +10,14 @@ if(GIT_EXECUTABLE)
     set(_commit "${_out}")
   endif()
 endif()
-set(_text "// Generated at build time by cmake/StampCommit.cmake.\n#include \"core/build_info.hpp\"\n\n"
-          "namespace ridgedem::build_info {\nconst char* commit() { return \"${_commit}\"; }\n}  // namespace ridgedem::build_info\n")
-string(JOIN "" _text ${_text})
+set(_text [=[// Generated at build time by cmake/StampCommit.cmake.
+#include "core/build_info.hpp"
+
+namespace ridgedem::build_info {
+const char* commit() { return "@COMMIT@"; }
+}  // namespace ridgedem::build_info
+]=])
+string(REPLACE "@COMMIT@" "${_commit}" _text "${_text}")
 set(_old "")
 if(EXISTS ${OUTPUT})
   file(READ ${OUTPUT} _old)
