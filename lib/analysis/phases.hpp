@@ -1,23 +1,7 @@
-// ridgedem/analysis/phases.hpp — the two phases of the ridging force record (Muchow & Polojärvi 2024, App. A).
-//
-// Procedure of the paper: (1) the set-mean F–δ record (here: every repeat resampled by linear interpolation onto
-// a common uniform δ grid over the δ range all repeats cover, then averaged); (2) a running mean with a window of
-// 10 m (full scale); (3) the slope ΔF/Δδ of the running mean on consecutive 20 m intervals; (4) phase I ends where
-// the slope becomes "negligibly small" (δ = 40 m FS, ≈ 4 m LS); (5) F̄_II = mean F in phase II.
-//
-// The paper does not state what "negligible" means. Criterion used here (an option, see PhaseCriterion):
-//   reference slope s_ref = the largest interval slope of the record (the steepest rise of phase I);
-//   phase I ends at the start of the first interval AFTER the steepest one whose slope magnitude
-//     initial_slope:    |s_k| < fraction · s_ref                      (default, fraction = 0.15), or
-//     relative_change:  |s_k| · Δ < fraction · mean running mean on the interval (the force changes by less
-//                       than `fraction` of its level over one interval).
-// A ramp that ends inside an interval makes that interval non-negligible, so the detected δ_II lies within one
-// slope interval after the true end of the rise (never before it).
-// Why 0.15: the running mean (window w) rounds the kink at the end of a ramp of slope s; the first flat interval
-// then still shows a slope s·w/(8Δ) = s/16 for the paper's w = Δ/2, i.e. 0.0625 s_ref without any noise. A
-// threshold of 0.1 would leave a margin of only 0.04 s_ref for the fluctuations; 0.15 leaves 0.09 s_ref.
-// Windows are lengths at the record's own scale: lab scale uses the full-scale values divided by λ (1 m, 2 m).
-// Running mean: centred, the window truncated at the ends of the record.
+// ridgedem/analysis/phases.hpp — the two phases of the ridging force record and the second-phase mean force
+// (Muchow & Polojärvi 2024, App. A): set mean, running mean, interval slopes, end of phase I, F̄_II.
+// The criterion for a "negligible" slope (not defined in the paper) and why 0.15: MODEL.md §8.1.
+// Windows are lengths at the record's own scale (lab scale: full-scale values / λ).
 #pragma once
 #include <cstddef>
 #include <limits>

@@ -1,33 +1,9 @@
-// ridgedem/bonds/beam.hpp — one co-rotational Timoshenko beam between two rigid particles: its data, how it is
-// built from a shared face, and the element-level kernel (kinematics, natural-mode forces, end loads).
-//
-// Model (model.md §2): 3D co-rotational beam of Crisfield (1990; 1997 vol. 2 ch. 17) with nodes at the particle
-// centroids, whose rotational DOFs are the particles' rotations. Deformation is measured in the co-rotated
-// element frame E = [e1 e2 e3] by six natural quantities:
-//   u    axial extension, u = (l^2 - L0^2)/(l + L0)                                                     [m]
-//   phi  torsion, theta2_1 - theta1_1                                                                  [rad]
-//   theta_a,2  nodal rotations about e2 (vertical flexure of a floe, I2 = b h^3/12), a = 1, 2             [rad]
-//   theta_a,3  nodal rotations about e3 (in-plane flexure, I3 = h b^3/12)                                [rad]
-// and the local Timoshenko natural stiffness (shear parameter Phi = 12 E I / (kappa G A L0^2), kappa = 5/6):
-//   N = EA/L0 u,  T = GJ/L0 phi,
-//   M_a1 = EI/(L0(1+Phi)) [(4+Phi) theta_1 + (2-Phi) theta_2],  M_a2 = EI/(L0(1+Phi)) [(2-Phi) theta_1 + (4+Phi) theta_2]
-// (the restriction of the full 12x12 local Timoshenko matrix to the deformational modes; exact for end loads).
-// Shear forces follow from moment equilibrium over the current chord l, V = (M1 + M2)/l, so the six end
-// loads are exactly self-equilibrated (total force and total moment about any point vanish to round-off).
-//
-// Transformation to global: the "simple" variant of model.md §2.3 step 5 — local end forces and moments are
-// rotated with E (f = E f_l). It is not the consistent variation (Crisfield's F^T) of the local quantities, so
-// the tangent is symmetric only at zero stress; ice beams fail at strains 1e-4..1e-3 where the difference is
-// negligible. Zero force under any rigid motion and node-order independence hold exactly (steps 1-4).
-//
-// Sign conventions: all loads returned are exerted BY the beam ON the particles (add them to the accumulators);
-// tension is N > 0 and pulls the particles together; node 1 = particle i, node 2 = particle j, e1 points i -> j.
-//
-// Periodic images (the ridging scene's periodic lateral boundary): a beam may join particle i to an IMAGE of
-// particle j, the copy translated by a constant world vector (Beam::offset, e.g. W e_y across a y-seam). Node 2
-// is then at x_j + offset, with the orientation and velocity of j (a translated copy rotates and moves with its
-// original). Particles never wrap, so the offset is fixed at creation. Beams without an image (Beam::image false)
-// take exactly the non-periodic code path.
+// ridgedem/bonds/beam.hpp — one co-rotational Timoshenko beam between two rigid particles (Crisfield 1990,
+// 1997): its section from the shared face, construction, and the element kernel (kinematics, natural-mode
+// forces, damping, end loads, end stresses). Model: MODEL.md §2 (kinematics §2.3, stiffness §2.2).
+// All loads are exerted BY the beam ON the particles; tension N > 0; node 1 = particle i, e1 points i -> j.
+// A beam may join i to a periodic IMAGE of j (Beam::offset, fixed at creation); without one the code path is
+// the non-periodic one.
 #pragma once
 #include <array>
 #include <cstdint>
@@ -37,7 +13,7 @@
 
 namespace ridgedem::bonds {
 
-/// The rectangular cross-section of a beam (model.md §2.1): width b (in-plane, along e2), height h (along e3).
+/// The rectangular cross-section of a beam (MODEL.md §2.1): width b (in-plane, along e2), height h (along e3).
 struct BeamSection {
   double b = 0.0;       ///< width [m]
   double h = 0.0;       ///< height [m]
@@ -114,7 +90,7 @@ struct Beam {
 Beam make_beam(const BondFace& face, const ParticleState& state, const BeamMaterial& mat,
                const Vec3& up = Vec3::UnitZ(), bool keep_order = false);
 
-/// The co-rotated configuration of a beam (model.md §2.3 steps 1-4).
+/// The co-rotated configuration of a beam (MODEL.md §2.3 steps 1-4).
 struct BeamKinematics {
   Mat3 E;           ///< element triad [e1 e2 e3] (columns), world
   double l = 0.0;   ///< current chord length [m]
@@ -148,7 +124,7 @@ NaturalForces elastic_forces(const Beam& bm, const BeamKinematics& k);
 NaturalForces deformation_rates(const BeamKinematics& k, const Vec3& v1, const Vec3& w1, const Vec3& v2,
                                 const Vec3& w2);
 
-/// Stiffness-proportional damping natural forces beta_g K_g d'_g per mode group g (model.md §2.4).
+/// Stiffness-proportional damping natural forces beta_g K_g d'_g per mode group g (MODEL.md §2.4).
 NaturalForces damping_forces(const Beam& bm, const NaturalForces& rates);
 
 /// Strain energy 1/2 d^T K d of the undamaged beam for the given kinematics [J].
@@ -160,7 +136,7 @@ EndLoads end_loads(const BeamKinematics& k, const NaturalForces& f);
 /// Elastic end loads of an undamaged beam at the given poses (the whole kernel, for tests and tools).
 EndLoads elastic_end_loads(const Beam& bm, const Vec3& x1, const Quat& q1, const Vec3& x2, const Quat& q2);
 
-/// Stress measures of model.md §3.2 at the worse end: normal stress at the most stressed corner
+/// Stress measures of MODEL.md §3.2 at the worse end: normal stress at the most stressed corner
 /// sigma = N/A + |M2|/W2 + |M3|/W3 and shear tau = sqrt(V2^2 + V3^2)/A (+ |T|/WT if with_torsion).
 struct EndStress {
   double sigma = 0.0, tau = 0.0;  ///< [Pa]

@@ -4,7 +4,7 @@
 // Every model sets the four stiffness-proportional coefficients beta_g [s] of a beam (g = axial, torsion,
 // bending about e2, bending about e3); the damping natural forces are beta_g K_g d'_g (beam.hpp), so each
 // eigenmode of a group has the damping ratio zeta = beta_g omega / 2. The mapping of zeta to coefficients in
-// A3D-DEM is not published (model.md §2.4 [I]); the registered models are:
+// A3D-DEM is not published (MODEL.md §2.4 [I]); the registered models are:
 //   "stiffness_proportional" (default): beta = 2 zeta / omega_axial for all groups, omega_axial = sqrt(k_ax/m*),
 //       m* = m_i m_j/(m_i + m_j): the two-particle axial mode has exactly zeta; slower modes get less.
 //   "modal": beta_g = 2 zeta / omega_g per group, omega_g the highest two-particle mode of the group: every

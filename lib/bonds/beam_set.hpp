@@ -1,23 +1,8 @@
 // ridgedem/bonds/beam_set.hpp — all beams of a scene as one ForceTerm: co-rotational Timoshenko forces with
-// viscous damping, the mixed-mode failure check and cohesive softening, the failure log and the bond states the
-// contact module reads.
-//
-// Per step (model.md §2-3): every beam is evaluated in parallel into its own slot (end loads, stored energy,
-// dissipation), then each particle gathers its beams' loads in a fixed order (precomputed incidence lists,
-// ascending beam id), so results are bit-identical for a fixed thread count and independent of scheduling.
-// Failure uses the elastic (undamped, undamaged "trial") forces only; (1 - D) scales elastic and damping forces.
-// Nothing is allocated per step except the failure log when events occur.
-//
-// Energy (added by add_to_ledger, cumulative): beam_elastic = sum (1 - D) U0 over intact and softening beams;
-// beam_damping = the leapfrog work of the damping forces, dt f_d^m . (d'^{m-1/2} + d'^{m+1/2})/2 for the force
-// applied at step m, booked half at step m and half at step m+1 (so the ledger matches the central-difference
-// energy to O(dt^2) for a constant dt; the last half step is booked on the next call);
-// fracture = the damage dissipation of softening_law.hpp (exact on proportional paths).
-//
-// Contact coupling (model.md §1.2.7): a pair joined by an intact beam is excluded from contact; from the onset of
-// softening on, the pair is a contact candidate. The contact module reads excludes_contact(i, j) or follows
-// events() with its own cursor (events are appended in beam order within a step). A beam to a periodic image
-// (Beam::image) excludes the pair (i, j) the same way: the contact module pairs i with the same image of j.
+// viscous damping, mixed-mode failure on the elastic trial forces, cohesive softening, the failure log, the
+// energy accounts and the bond states the contact module reads. Model: MODEL.md §2–3, coupling §1.2 item 7.
+// Beams are evaluated in parallel into their own slots and gathered per particle in ascending beam id, so the
+// result is bit-identical for a fixed thread count. Nothing is allocated per step except failure events.
 #pragma once
 #include <array>
 #include <cstdint>
@@ -70,7 +55,7 @@ class BeamSet final : public ForceTerm {
   void add_to_ledger(EnergyLedger& ledger) const override;
   /// The most restrictive two-particle mode over all unbroken beams, with its own damping ratio
   /// zeta_k = beta omega_k / 2 and the damped limit (2/omega)(sqrt(1+zeta^2) - zeta). It is a per-beam estimate:
-  /// a particle with d beams can have a lattice mode up to ~sqrt(d) times faster (model.md §6), so integrators
+  /// a particle with d beams can have a lattice mode up to ~sqrt(d) times faster (MODEL.md §6), so integrators
   /// should keep a safety factor or measure omega_max of the lattice.
   StabilityHint stability(const ParticleState& state) const override;
 

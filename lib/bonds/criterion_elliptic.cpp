@@ -1,5 +1,5 @@
 // ridgedem/bonds/criterion_elliptic.cpp — "elliptic": (sigma_+/sigma_f)^2 + (tau/tau_f)^2 = 1, sigma_+ = max(sigma, 0)
-// (the drop-in alternative of model.md §3.3; compression neither helps nor fails).
+// (the drop-in alternative of MODEL.md §3.3; compression neither helps nor fails).
 #include <algorithm>
 #include <cmath>
 

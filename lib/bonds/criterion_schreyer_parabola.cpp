@@ -1,5 +1,5 @@
 // ridgedem/bonds/criterion_schreyer_parabola.cpp — "schreyer_parabola": F = (tau/tau_f)^2 + sigma/sigma_f - 1
-// (model.md §3.3, after Schreyer et al. 2006; form recalled, not verified against the source).
+// (MODEL.md §3.3, after Schreyer et al. 2006; form recalled, not verified against the source).
 #include <cmath>
 
 #include "bonds/failure_criterion.hpp"

@@ -1,6 +1,6 @@
 // ridgedem/bonds/damping_modal.cpp — "modal": one stiffness-proportional coefficient per mode group,
 // beta_g = 2 zeta / omega_g, so the highest two-particle mode of every group (axial, torsion, two bending planes)
-// has damping ratio zeta (the mode-wise dashpot alternative of model.md §2.4).
+// has damping ratio zeta (the mode-wise dashpot alternative of MODEL.md §2.4).
 #include "bonds/beam_damping.hpp"
 
 namespace ridgedem::bonds {

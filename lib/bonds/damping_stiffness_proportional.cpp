@@ -1,5 +1,5 @@
 // ridgedem/bonds/damping_stiffness_proportional.cpp — "stiffness_proportional": beta = 2 zeta / omega_axial
-// (model.md §2.4; the form of BeamNonlin's Rayleigh beta damping, with beta tuned per beam so that the
+// (MODEL.md §2.4; the form of BeamNonlin's Rayleigh beta damping, with beta tuned per beam so that the
 // two-particle axial mode has damping ratio zeta).
 #include "bonds/beam_damping.hpp"
 

@@ -1,24 +1,6 @@
-// ridgedem/bonds/dynamic_relaxation.hpp — quasi-static equilibrium of a beam lattice by dynamic relaxation.
-//
-// Method: explicit pseudo-dynamics with fictitious masses and kinetic damping (Cundall 1976; Underwood 1983;
-// Barnes 1999): unit pseudo time step, per-particle translational and rotational fictitious masses
-// m = safety * (1/4) * sum of Gershgorin row bounds of the incident beams' linear stiffness (so the undamped
-// pseudo dynamics is stable, lambda_max(M^-1 K) <= 4 / safety), and every time the fictitious kinetic energy
-// drops the velocities are reset to zero (the system is then near a kinetic-energy peak, i.e. a potential
-// minimum along its path). Beam damping is switched off during relaxation (it does not change the equilibrium);
-// the failure history IS updated, so softening and breaking under quasi-static load are allowed.
-//
-// Convergence criterion: || r || <= tolerance * max(|| f_ref ||, force_floor), where r collects the residual
-// force and moment/length_scale on every free DOF (beam loads + applied loads) and f_ref collects the applied
-// loads together with the reactions on the fixed DOFs (so displacement-controlled problems have a reference
-// too). length_scale (default: mean L0) converts moments to forces. The residual cannot drop below the round-off
-// of the beam forces, ~ eps |x| k per particle (positions are absolute), so a relaxation also counts as converged
-// when || r || <= roundoff_floor = eps/2 max|x| sqrt(sum_p S_p^2), S_p the Gershgorin stiffness bound of
-// particle p (reported in the result; use loads well above it, or a coarser tolerance, to make it irrelevant).
-//
-// Fixed DOFs: particles that are not Motion::free are fixed entirely; `fixed` optionally adds per-particle world
-// DOF masks (bits 0..2: translation x, y, z; bits 3..5: rotation about x, y, z). Prescribed displacements are
-// imposed by moving fixed particles before the call. Limits: conservative loads only (dead forces and torques).
+// ridgedem/bonds/dynamic_relaxation.hpp — quasi-static equilibrium of a beam lattice by dynamic relaxation
+// (Cundall 1976; Underwood 1983; Barnes 1999): fictitious masses from Gershgorin bounds, kinetic damping, beam
+// damping off, failure history updated. Conservative (dead) loads only; for verification (MODEL.md §6).
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -28,6 +10,11 @@
 
 namespace ridgedem::bonds {
 
+// Convergence: || r || <= tolerance · max(|| f_ref ||, force_floor), r the residual forces and moments/length_scale
+// on the free DOFs, f_ref the applied loads and the reactions on fixed DOFs (length_scale default: mean L0); or
+// || r || <= roundoff_floor = eps/2 max|x| sqrt(Σ_p S_p²) (S_p the particle's Gershgorin bound), the floor of the
+// beam forces' round-off. Non-free particles are fixed; `fixed` adds per-particle DOF masks (bits 0–2
+// translation x, y, z; 3–5 rotation). Prescribed displacements: move fixed particles before the call.
 struct RelaxationProblem {
   std::vector<Vec3> force;            ///< applied force per particle [N] (empty: none)
   std::vector<Vec3> torque;           ///< applied torque per particle [N m] (empty: none)

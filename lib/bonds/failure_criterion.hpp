@@ -1,4 +1,4 @@
-// ridgedem/bonds/failure_criterion.hpp — mixed-mode failure onset of a beam, chosen by name (model.md §3.2-3.3).
+// ridgedem/bonds/failure_criterion.hpp — mixed-mode failure onset of a beam, chosen by name (MODEL.md §3.2-3.3).
 //
 // A criterion maps the normalised stress state (sn = sigma/sigma_f, tn = tau/tau_f; sigma tension positive,
 // tau >= 0, the end stress measures of beam.hpp) to the stress-to-strength ratio s: the factor by which the

@@ -1,4 +1,4 @@
-// ridgedem/bonds/softening_law.hpp — post-onset softening of a beam, chosen by name (model.md §3.4).
+// ridgedem/bonds/softening_law.hpp — post-onset softening of a beam, chosen by name (MODEL.md §3.4).
 //
 // A law is a scalar damage D(kappa) in [0, 1] of the history variable kappa = max over time of the
 // stress-to-strength ratio s (irreversible); D = 0 for kappa <= 1, the beam is removed when D reaches 1.

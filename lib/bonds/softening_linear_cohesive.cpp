@@ -1,5 +1,5 @@
 // ridgedem/bonds/softening_linear_cohesive.cpp — "linear_cohesive": linear traction-opening law
-// sigma = sigma_f (1 - w/w_c) (model.md §3.4, modelled on Paavilainen et al. 2009's cohesive softening).
+// sigma = sigma_f (1 - w/w_c) (MODEL.md §3.4, modelled on Paavilainen et al. 2009's cohesive softening).
 //
 // Onset elongation u0 = sigma_f L0 / E, opening beyond onset w = (kappa - 1) u0, and the scalar damage
 // 1 - D = (1 - w/w_c)/(1 + w/u0) = (1 - w/w_c)/kappa, which reproduces the linear law exactly in pure tension.

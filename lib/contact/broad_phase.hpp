@@ -1,37 +1,6 @@
-// ridgedem/contact/broad_phase.hpp — candidate contact pairs: a cell list over AABBs inflated by a Verlet skin.
-//
-// Algorithm (standard linked-cell / Verlet-list DEM broad phase, e.g. Allen & Tildesley 1987 §5.3):
-//  * At a (re)build every body's AABB is inflated by skin/2 on each side. Bodies whose inflated extent exceeds
-//    large_body_factor x the median extent (walls, the rigid floe) are "large": they are not binned but tested
-//    against every other body (O(N) per large body), so a huge body cannot blow up the grid.
-//  * The small bodies are binned in a dense uniform grid whose cell edge is the largest small inflated extent
-//    (so a body covers at most 2 cells per axis); the number of cells per axis follows the bounding box, so a
-//    thin, wide domain (0.05-2 m thick, tens of metres wide) gets one or two layers in z — effectively 2D
-//    binning. If the grid would exceed ~4 cells per body the edge is enlarged.
-//  * A pair is reported once: by the cell containing the lower corner of the intersection of the two boxes.
-//  * Pairs where neither body moves freely are skipped; pairs for which the exclusion predicate returns true
-//    (e.g. joined by an intact beam) or which are in the sorted exclusion list are skipped.
-//  * Output: pair keys (i << 32 | j, i < j), sorted ascending — deterministic, independent of thread count.
-// Rebuild rule: a vertex of body k has moved at most d_k = |x_k - x_k^0| + 2 r_k |vec(q_k q_k^{0,-1})| since
-// the build (r_k = bounding radius about the centroid), so while max_k d_k <= skin/2 every current AABB lies
-// inside its inflated build AABB and the list is a superset of the touching pairs. update() rebuilds when
-// max d_k > skin/2, when the body count changes, or after invalidate() (exclusions changed, beam softened).
-//
-// Periodic along y (set_periodic_y, the ridging scene's `lateral = "periodic"`): space repeats with period W
-// along y and every body stands for all its copies x + m W e_y; positions are never wrapped. A candidate is then
-// a pair (i, j) together with the image shift s of j: body i meets the copy of j at x_j + s W e_y (shifts()).
-// Minimum image: each non-invariant body's inflated y-extent must be below W/2 (checked at every rebuild,
-// GeometryError otherwise), so at most one image of j can meet i and the pair key stays unique. The grid bins y
-// modulo W (W split into an integer number of cells; a box is binned at its lower y wrapped into [0, W), and
-// its cell range wraps around); a pair is reported by the cell holding the lowest common cell index of the two
-// boxes' integer y ranges (the image's range shifted by the matching multiple of the cell count — integer
-// arithmetic, so rounding at the seam can neither lose nor duplicate a pair; the ranges are padded by 1e-9 W so
-// that boxes touching within round-off of a cell boundary still share a cell). Bodies marked y-invariant (the
-// rigid floe spanning the channel and beyond) are exempt from images: they are always met with shift 0, tested
-// like large bodies. Without set_periodic_y nothing changes (the non-periodic code path is untouched).
-// A pair that stays a candidate across a rebuild keeps its shift (and so its contact history is that of the same
-// image): between consecutive rebuilds bodies move at most skin/2, so a new shift would need j's two images to
-// lie within ~2 skin of i at once, which the W/2 extent rule excludes.
+// ridgedem/contact/broad_phase.hpp — candidate contact pairs: a cell list over AABBs inflated by a Verlet skin
+// (Allen & Tildesley 1987 §5.3), large bodies tested against all, optional minimum-image periodicity along y.
+// Output sorted and independent of the thread count. Model: MODEL.md §4.4.
 #pragma once
 #include <cstdint>
 #include <functional>
@@ -42,6 +11,19 @@
 
 namespace ridgedem::contact {
 
+/// Binning: small bodies in a dense uniform grid whose cell edge is the largest small inflated extent (a body
+/// covers at most 2 cells per axis; the edge grows if the grid would exceed ~4 cells per body); bodies larger
+/// than large_body_factor × the median extent are not binned. A pair is reported by the cell holding the lower
+/// corner of the two boxes' intersection; pairs with no free body, excluded pairs (intact beams) and listed
+/// exclusions are skipped. Keys are i << 32 | j, i < j, sorted.
+/// Rebuild rule: a vertex of body k has moved at most |x_k − x_k^0| + 2 r_k |vec(q_k q_k^{0,−1})| since the
+/// build, so while that stays ≤ skin/2 the list is a superset of the touching pairs; update() rebuilds beyond
+/// that, when the body count changes, or after invalidate().
+/// Periodic along y (set_periodic_y): bodies stand for all copies x + m W e_y (never wrapped); a candidate is
+/// (i, j, shift). Each non-invariant body's inflated y-extent must be below W/2 (GeometryError otherwise), so at
+/// most one image of j meets i. y is binned modulo W with integer cell ranges (padded by 1e-9 W), so rounding at
+/// the seam neither loses nor duplicates a pair. y-invariant bodies (the rigid floe) are met with shift 0 only.
+/// A pair that stays a candidate across a rebuild keeps its shift (bodies move ≤ skin/2 between rebuilds).
 class BroadPhase {
  public:
   /// True if the pair (i < j) must not be a contact candidate. Called only at rebuilds, from one thread.

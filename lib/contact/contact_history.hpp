@@ -4,7 +4,7 @@
 // broad-phase rebuild the sorted candidate list is merged with the old records: surviving pairs keep their
 // history, new pairs start empty, dropped pairs (AABBs apart by more than the skin, hence not touching) are
 // removed. The order is deterministic (sorted keys), independent of thread count.
-// History per contact (model.md §4.3): plastic overlap V_p, tangential spring force f_t, A_ref fixed when the
+// History per contact (MODEL.md §4.3): plastic overlap V_p, tangential spring force f_t, A_ref fixed when the
 // contact opens, the narrow-phase OverlapHint, and the contact's energy accounting.
 // Checkpoints: append_to()/read_from() write and read every field of every record (one field list serves both
 // directions), so ContactModel::restore_history() continues bit for bit.

@@ -1,5 +1,5 @@
 // ridgedem/contact/contact_model.hpp — the polyhedral contact ForceTerm: broad phase + narrow phase + history
-// + force law (model.md §4).
+// + force law (MODEL.md §4).
 //
 // Per step: (1) the broad phase updates its Verlet list (rebuild rule in broad_phase.hpp) and, on a rebuild, the
 // history is merged with the new sorted candidates and the per-particle gather lists are rebuilt;

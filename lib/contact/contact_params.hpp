@@ -1,7 +1,7 @@
-// ridgedem/contact/contact_params.hpp — the parameters of the polyhedral contact model (model.md §4).
+// ridgedem/contact/contact_params.hpp — the parameters of the polyhedral contact model (MODEL.md §4).
 //
 // Plain data; the [contact] section of a case maps onto it (io/ does the mapping). Units are SI. validate()
-// throws InputError naming the offending key. Defaults are those of model.md §10 where the paper is silent.
+// throws InputError naming the offending key. Defaults are those of MODEL.md §10 where the paper is silent.
 #pragma once
 #include <string>
 
@@ -11,7 +11,7 @@ struct ContactParams {
   /// Force law registry key ("volume_potential" = W(V) = k_V V^2/(2 A_ref), energy conserving;
   /// "volume_linear" = |f_e| = k_V V along S/|S|, Hopkins/Yade-type).
   std::string law = "volume_potential";
-  double k_v = 0.0;               ///< volumetric stiffness k_V [N/m^3] (= E / l_c, model.md §4.3)
+  double k_v = 0.0;               ///< volumetric stiffness k_V [N/m^3] (= E / l_c, MODEL.md §4.3)
   double a_ref = 0.0;             ///< reference area A_ref [m^2] of the potential law; <= 0: |S| at contact opening
   double damping_ratio = 0.0;     ///< zeta_c [-] of the normal (and tangential) contact mode
   double plastic_limit = 0.0;     ///< sigma_p [Pa]: cap f_n <= sigma_p A_c; <= 0: no cap

@@ -2,7 +2,7 @@
 //
 // A law maps the elastic overlap volume V_e = V - V_p [m^3], the contact area A_c = |S| [m^2] and the pair's
 // reference area A_ref [m^2] to the elastic "pressure" g [Pa] with elastic force on body i  F_i = -g S (S points
-// from i into j, S = dV/dx_i; model.md §4.2-4.3). For a law that derives from a potential W(V), g = W'(V).
+// from i into j, S = dV/dx_i; MODEL.md §4.2-4.3). For a law that derives from a potential W(V), g = W'(V).
 // The viscous, plastic and tangential parts are common to all laws (pair_force.hpp); a law also supplies
 // its normal stiffness dF_n/ddelta (for the damping coefficient, the tangential spring and the stable step)
 // and the inverse map force -> V_e (for the plastic update).

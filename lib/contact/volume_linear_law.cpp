@@ -1,6 +1,6 @@
 // ridgedem/contact/volume_linear_law.cpp — "volume_linear": |f_e| = k_V V along n = S/|S|.
 // Hopkins-type volume law as in Yade's Law2_PolyhedraGeom_PolyhedraPhys_Volumetric with volumePower = 1
-// (model.md §4.3). Not the gradient of a potential of V when A_c varies (rotating or non-flat contacts), so
+// (MODEL.md §4.3). Not the gradient of a potential of V when A_c varies (rotating or non-flat contacts), so
 // it is not exactly conservative; energy() is the flat-contact estimate k_V V^2 / (2 A_c).
 // g = k_V V / A_c; flat-contact stiffness dF/ddelta = k_V A_c.
 #include <memory>

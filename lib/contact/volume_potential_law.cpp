@@ -1,6 +1,6 @@
 // ridgedem/contact/volume_potential_law.cpp — "volume_potential": the energy-conserving default law.
 // W(V) = k_V V^2 / (2 A_ref) (Feng et al. 2012; Feng 2021: contact energy as a function of the overlap volume;
-// quadratic potential chosen in model.md §4.3 so that a flat contact of area A_ref is a spring E A / l_c).
+// quadratic potential chosen in MODEL.md §4.3 so that a flat contact of area A_ref is a spring E A / l_c).
 // g = W'(V) = k_V V / A_ref; normal force k_V V A_c / A_ref; flat-contact stiffness k_V A_c^2 / A_ref.
 // A_ref is a constant of the contact's life, so the elastic force is exactly conservative.
 #include <memory>

@@ -4,7 +4,7 @@
 //
 // Conventions: the body frame of a particle is its principal frame with the origin at its centroid, so the
 // inertia tensor is diagonal there; q maps body to world. Velocities are the central-difference half-step
-// values v^{n-1/2}, omega^{n-1/2} between steps (model.md §6).
+// values v^{n-1/2}, omega^{n-1/2} between steps (MODEL.md §6).
 #pragma once
 #include <cstdint>
 #include <vector>

@@ -1,39 +1,7 @@
-// ridgedem/geometry/floe_tessellation.hpp — a level-ice floe cut into vertical Voronoi prisms (CVT).
-//
-// Provides tessellate_floe: the rectangle [0, L_f] × [0, W] is tessellated by a 2D centroidal Voronoi
-// tessellation (Du, Faber & Gunzburger 1999, SIAM Rev. 41, 637–676) computed with Lloyd's iteration (Lloyd 1982,
-// IEEE Trans. Inf. Theory 28, 129–137), each cell is extruded to a right prism z ∈ [z_bottom, z_top], and the
-// face-sharing pairs (the beam graph) are listed with their shared rectangular faces. Model: model.md §1.2
-// (items 1–6) and §2.1 (section = shared face b × h).
-//
-// Algorithm. N = round(L·W / ((√3/2) d̄²)) generators (hexagonal-cell area for mean neighbour distance d̄), seeded
-// uniform random (ridgedem::Rng) in the generation domain. Each Lloyd step computes the Delaunay graph
-// (geometry/cgal/delaunay_2, exact predicates), clips the domain rectangle by the bisector of every Delaunay
-// neighbour (each cell is then exactly its Voronoi cell ∩ rectangle, up to round-off), records the Lloyd energy
-// E = Σ_i ∫_{V_i} |x − z_i|² dA, and moves every generator to its cell's area centroid. E decreases
-// monotonically (both half-steps of Lloyd's method minimise E). Stop when the RMS Lloyd move |c − z| <
-// lloyd_tol·d̄ or after lloyd_max_iter steps; the final cells are the Voronoi cells of the final generators.
-// Optional over-relaxation z += ω (c − z), ω ∈ [1, 2) (default 1 = Lloyd) converges in fewer steps on large
-// floes; a relaxed step that does not lower E is redone as a plain Lloyd step, so E stays monotone. Optional correction passes
-// rescale N by (d_realised/d̄)² and rerun until the realised mean neighbour distance is within size_tolerance.
-// Uneven front (model.md §1.2 item 5): the CVT is built on [0, L_f + front_margin·d̄] × [0, W] and only the cells
-// whose generator satisfies x < L_f + a(y) are kept, with a(y) a seeded random profile (|a| ≤ amplitude, smooth
-// interpolation between random node values spaced by the correlation length); lateral and rear edges stay
-// straight (clipped).
-// Periodic along y (params.periodic_y, the ridging scene's `lateral = "periodic"`): the CVT is built on the
-// y-periodic strip [0, L_f] × ℝ with period W. Generators live in y ∈ [0, W) (a Lloyd move that leaves it is
-// wrapped by ±W); every Lloyd step triangulates the generators together with their images at y ± W, and cell i is
-// the rectangle x ∈ [0, L_f], |y − z_i,y| ≤ W clipped by the bisectors of its Delaunay neighbours among all three
-// copies, so cells near the seam are whole Voronoi cells of the periodic point set (they may reach past y = 0 or
-// y = W: polygons are not wrapped, each cell stays in one piece around its generator). A face across the seam
-// joins cell i to the copy of cell j translated by shift·W e_y (FloeFace::shift, FloeCell::edge_shift, ∈ {−1, 0,
-// 1}). The cells tile the strip: Σ areas = L_f W. The uneven front's profile is then W-periodic (node spacing
-// W / round(W / correlation)). Needs W ≥ 2 d̄ (a cell may not neighbour its own image); the rear and front edges
-// are as above. With periodic_y = false every result is bit-identical to the non-periodic algorithm.
-//
-// Every dimensional number is an argument; the only built-in numbers are dimensionless (round-off guards relative
-// to d̄). Deterministic: the same parameters give the same result bit for bit (the per-cell work is parallel but
-// independent, all sums are taken serially in cell order). Allocates; a set-up step, not a per-step path.
+// ridgedem/geometry/floe_tessellation.hpp — a level-ice floe cut into vertical Voronoi prisms by a 2D centroidal
+// Voronoi tessellation (Lloyd's iteration, optionally over-relaxed), with an uneven front edge, an optional
+// y-periodic strip, and the face-sharing pairs (the beam graph). Model: MODEL.md §1.2.
+// Deterministic (parallel per-cell work, serial sums in cell order); a set-up step that allocates.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -43,6 +11,11 @@
 
 namespace ridgedem::geometry {
 
+// Every dimensional number is an argument; the built-in numbers are dimensionless (round-off guards relative to
+// d̄). Periodic along y (periodic_y): generators live in y ∈ [0, W) and each Lloyd step triangulates them with
+// their images at y ± W; cells are not wrapped (a cell stays in one piece around its generator) and a face across
+// the seam joins cell i to the copy of cell j shifted by shift·W e_y (FloeFace::shift, FloeCell::edge_shift).
+// Needs W ≥ 2 d̄. With periodic_y = false every result is bit-identical to the non-periodic algorithm.
 struct FloeTessellationParams {
   double length = 0.0;      ///< L_f, floe length along x [m]
   double width = 0.0;       ///< W, floe width along y [m]
@@ -87,7 +60,7 @@ struct FloeCell {
   double area = 0.0;              ///< [m^2]
 };
 
-/// A pair of cells sharing a lateral face (one beam of model.md §1.2 item 6).
+/// A pair of cells sharing a lateral face (one beam of MODEL.md §1.2 item 6).
 struct FloeFace {
   int i = 0, j = 0;          ///< cell ids, i < j
   double width = 0.0;        ///< b, length of the shared Voronoi edge [m]

@@ -1,4 +1,4 @@
-// ridgedem/geometry/overlap.cpp — intersection of two posed convex polyhedra (model.md §4.2–4.4).
+// ridgedem/geometry/overlap.cpp — intersection of two posed convex polyhedra (MODEL.md §4.2–4.4).
 //
 // Algorithm: A is clipped successively by the half-spaces of B's faces. The working polytope is A's surface as
 // a graph of simple (degree-3) vertices (VertexGraph, precomputed with the polyhedron; vertices of higher degree
@@ -10,7 +10,7 @@
 // never depends on a tolerance, and a polytope stays simple whatever the round-off.
 // Integration: each face of I is a planar polygon on a known plane (n_f), walked from the graph, so with the
 // fan apex r0 (the vertex mean of I) the pyramid over face f has volume A_f h_f / 3 and first moment
-// (3/4) V_f c_f about r0 (h_f = n_f·(x_f − r0)); S and the moments (model.md §4.2, §4.3) come from the
+// (3/4) V_f c_f about r0 (h_f = n_f·(x_f − r0)); S and the moments (MODEL.md §4.2, §4.3) come from the
 // faces' vector areas A_f n_f and first moments A_f c_f. A face of A lying in a plane of B with the same
 // outward normal (floe neighbours' tops and bottoms) is flagged "both" and split half to each body.
 //

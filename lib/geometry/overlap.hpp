@@ -1,8 +1,8 @@
 // ridgedem/geometry/overlap.hpp — intersection of two posed convex polyhedra (the contact narrow phase).
 //
 // I = A ∩ B. Returns V = vol(I), its centroid, and the contact area vector S = ∂V/∂x_A (sum of the area
-// vectors of the faces of I lying on ∂A; model.md §4.2). S points from A into B; B's is −S.
-// Also the rotational derivatives needed for the energy-exact elastic torque (model.md §4.3):
+// vectors of the faces of I lying on ∂A; MODEL.md §4.2). S points from A into B; B's is −S.
+// Also the rotational derivatives needed for the energy-exact elastic torque (MODEL.md §4.3):
 //   ∂V/∂θ_A (about a point p_A) = moment_a + (centroid − p_A) × S,
 //   ∂V/∂θ_B (about p_B)        = moment_b + (centroid − p_B) × (−S),
 // with moment_a = Σ_{faces f of I on ∂A} A_f (c_f − centroid) × n_f (and moment_b likewise for ∂B).

@@ -1,2 +1,2 @@
-# hydro: buoyancy (clip at the still-water plane) and face-based quadratic drag (model.md §5).
+# hydro: buoyancy (clip at the still-water plane) and face-based quadratic drag (MODEL.md §5).
 ridgedem_module(hydro DEPS geometry)

@@ -1,23 +1,7 @@
-// ridgedem/hydro/buoyancy.hpp — hydrostatic buoyancy of world-posed convex particles (model.md §5).
-//
-// Model: each free particle's world-posed polyhedron is clipped at the still-water plane z = z_w
-// (geometry::clip_by_plane). With submerged volume V_s and centre of buoyancy c_b,
-//   F_b = rho_w g V_s e_z  applied at c_b  =>  torque about the centroid x: (c_b − x) × F_b.
-// This is Archimedes' principle; it is exact for flat still water at any position and tilt (no waterplane
-// linearisation). The force is the negative gradient of the hydrostatic potential
-//   U_b = rho_w g ∫_{V_s} (z_w − z) dV = rho_w g V_s (z_w − c_b,z)   [J], U_b >= 0,
-// (with respect to translation and rotation), which is reported as EnergyLedger::buoyancy_potential so that a
-// floating body's kinetic + gravity + buoyancy energy is conserved up to the integrator's O(dt^2) error.
-// Only Motion::free particles receive buoyancy (fixed and kinematic bodies are rigid boundaries).
-// Fully submerged particles skip the clip (V_s = V, c_b = x); fully dry ones are skipped (both decided by the
-// posed AABB). The others are cut in their body frame by hydro::part_below (submerged_part.hpp): the water plane
-// is mapped to the body frame, faces wholly below use per-shape precomputed areas and centroids and only the
-// faces the plane crosses are clipped — the same divergence-theorem result as geometry::clip_by_plane, which
-// is kept for the one-off stability estimate.
-// Stability: the heave mode of each body, omega^2 = rho_w g A_wp / m, with A_wp the current waterplane area
-// (cut area) for a floating body and the xy-footprint of its world AABB (an upper bound on any horizontal
-// section) otherwise.
-// Parallel over particles; each particle writes only its own accumulator slot, so results are deterministic.
+// ridgedem/hydro/buoyancy.hpp — hydrostatic buoyancy of free convex particles: the posed body cut at the still
+// water plane, F_b = rho_w g V_s e_z at the centre of buoyancy, its potential U_b for the ledger, and each
+// body's heave mode for the stable step. Model: MODEL.md §5. Fully dry / submerged bodies skip the cut
+// (posed AABB); the others are cut in the body frame (submerged_part.hpp). Parallel, deterministic.
 #pragma once
 #include <vector>
 

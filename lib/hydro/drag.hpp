@@ -1,29 +1,7 @@
-// ridgedem/hydro/drag.hpp — face-based quadratic water drag on the wetted surface (model.md §5).
-//
-// Model [I, model.md §5]: every exposed face f of a free particle, on its part below the still-water plane
-// z = z_w, feels the quadratic pressure drag of the local normal velocity u_n(r) = (v + omega × (r − x)) · n_f
-// where that face advances into the water (u_n > 0):
-//   F_f = −½ rho_w C_d n_f ∫ (u_n)_+² dA,   torque  −½ rho_w C_d (∫ (u_n)_+² (r − x) dA) × n_f.
-// For pure translation u_n is constant on the face and this is model.md's F_f = −½ rho_w C_d A_f u_n² n_f with
-// A_f the wetted area; summed over faces it is −½ rho_w C_d A_⊥ |v| v for motion along a face normal
-// (A_⊥ = projected wetted area) and differs by a shape factor for oblique motion. The integral is evaluated
-// exactly: u_n is linear on the (planar, convex) face, so the wetted face polygon is clipped at z = z_w and at
-// u_n = 0, fanned into triangles and integrated with a degree-3 rule (Stroud T2:3-1; exact for u_n² and
-// u_n² r). Sampling u_n only at the face centroid instead would give NO rotational drag for any body spinning
-// about its centroid with face centroids moving tangentially (e.g. every box), so rotation is damped here only
-// because the face integral is resolved.
-// Velocities are the lagged half-step values v^{n−½}, omega^{n−½} (standard explicit DEM, model.md §6): the
-// drag is then first order in dt in transients (a steady terminal velocity is exact).
-//
-// Exposed faces: `exposed` (optional, not owned) holds one bit mask per particle, bit f set = face f of the
-// particle's shape is exposed to water. Faces shared with an intact bonded neighbour are interior and get no
-// drag; a null pointer or an empty vector means every face is exposed.
-//
-// Energy: the drag dissipation over the step [t^n, t^{n+1}] is booked at the evaluation at t^{n+1} with the
-// trapezoidal rule  ΔD = −½ (F_d^n + F_d^{n+1}) · v^{n+½} dt − ½ (τ_d^n + τ_d^{n+1}) · omega^{n+½} dt, which
-// matches the integrator's kinetic energy at whole steps to O(dt²). F_d^n, τ_d^n are this term's history
-// (exposed for checkpoints via history()/set_history()).
-// Only Motion::free particles feel drag. Parallel over particles; deterministic (serial ordered sums).
+// ridgedem/hydro/drag.hpp — quadratic pressure drag on the wetted, exposed faces of free particles, integrated
+// exactly over each face (so rotation is damped too), with lagged velocities and trapezoidal energy booking.
+// Model: MODEL.md §5. `exposed` holds one face bit mask per particle (null or empty = every face exposed).
+// History F_d^n, tau_d^n for checkpoints via history()/set_history(). Parallel over particles; deterministic.
 #pragma once
 #include <cstdint>
 #include <vector>

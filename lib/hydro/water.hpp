@@ -1,4 +1,4 @@
-// ridgedem/hydro/water.hpp — parameters of the still water body (model.md §5).
+// ridgedem/hydro/water.hpp — parameters of the still water body (MODEL.md §5).
 // Flat, still water occupying z <= level; gravity is assumed to act along −e_z (checked by the integrator).
 #pragma once
 

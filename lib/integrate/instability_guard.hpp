@@ -1,26 +1,6 @@
-// ridgedem/integrate/instability_guard.hpp — detection of a run that has gone unstable.
-//
-// Every `interval` steps (and on demand) the guard checks
-//   1. that every particle's x, q, v, omega, force and torque are finite, and
-//   2. that H = stored + dissipated − work_in (constant for an exact integrator) has not grown above its minimum
-//      over the window (the last `window` checks and this one) by more than rel_tol · S + floor, where
-//      S = max over the window's earlier records of (|K| + |beam_elastic| + |contact_elastic| + dissipated +
-//      |work_in|) plus the spread (max − min) of U_g + U_b over those records (potentials enter only through
-//      their changes, their datum being arbitrary; the current check is left out of S so that a runaway cannot
-//      raise its own allowance; at the first check of a run, with one earlier record, the spread runs up to now), and
-//      floor = 1e-9 (|U_g| + |U_b|) absorbs round-off. This is a heuristic for runaways; the non-finite test is
-//      exact.
-//      Why rel_tol = 100 by default: with velocities synchronised to whole steps a STABLE linear oscillation
-//      with a = omega dt shows an apparent energy excess of up to a²/(4 − a²) times its conserved leapfrog
-//      ("shadow") energy ½ m v^{n−½}·v^{n+½} + U — 4.3 at dt = 0.9 dt_crit, 24 at 0.98, 100 at 0.995 — so a
-//      small tolerance would false-alarm close to the limit. Beyond the limit the energy grows by a factor
-//      |lambda|^2 per step (|lambda| ≈ 1.09 already at 1.001 dt_crit), i.e. by orders of magnitude within one
-//      check interval, so the guard still fires long before overflow. The shadow energy itself cannot serve:
-//      for linear systems it stays exactly conserved beyond the limit too.
-// An explicit step above the stability limit grows exponentially, so either test fires within a few checks.
-// On failure it throws InstabilityError naming when (t, step), where (particle id, position) and why.
-// The Simulation snapshots its state at every passed check ("last good state") before the guard can fire,
-// so a driver can write a checkpoint of finite data instead of NaNs.
+// ridgedem/integrate/instability_guard.hpp — detection of a run that has gone unstable: a non-finite state
+// (exact) or the energy balance H = stored + dissipated − work_in growing beyond a tolerance (a heuristic for
+// runaways). Throws InstabilityError naming when, where and why. MODEL.md §6.
 #pragma once
 #include <cstdint>
 #include <deque>
@@ -31,6 +11,15 @@
 
 namespace ridgedem::integrate {
 
+// The energy test: H may not exceed its minimum over the window (the last `window` checks and this one) by more
+// than rel_tol · S + floor, S = max over the window's earlier records of (|K| + |beam_elastic| +
+// |contact_elastic| + dissipated + |work_in|) plus the spread of U_g + U_b over them (the current check is left
+// out so a runaway cannot raise its own allowance), floor = 1e-9 (|U_g| + |U_b|).
+// Why rel_tol = 100: with velocities synchronised to whole steps a STABLE oscillation with a = omega dt shows an
+// apparent excess of up to a²/(4 − a²) times its conserved leapfrog energy (4.3 at 0.9 dt_crit, 100 at 0.995),
+// while beyond the limit the energy grows by |lambda|² per step (|lambda| ≈ 1.09 at 1.001 dt_crit), i.e. by
+// orders of magnitude within one interval. The leapfrog shadow energy cannot serve: for linear systems it stays
+// conserved beyond the limit too.
 struct GuardParams {
   bool enabled = true;
   std::int64_t interval = 100;  ///< steps between checks

@@ -1,43 +1,6 @@
-// ridgedem/integrate/simulation.hpp — explicit central-difference (leapfrog) integration of rigid bodies.
-//
-// Scheme (model.md §6; Belytschko et al. 2000 §6.2 for translation; rotation: spatial angular momentum with
-// an exponential-map quaternion update, cf. Omelyan 1998 Comput. Phys. 12, 97 and Simo & Wong 1991 IJNME 31):
-// between steps the state holds x^n, q^n, the half-step velocities v^{n−½}, omega^{n−½} (state.v/omega), the
-// spatial angular momentum l^{n−½} (integrator state) and the forces F^n, tau^n (state.force/torque) already
-// evaluated at x^n, q^n with the lagged velocities. step() then does, for free particles,
-//   v^{n+½} = v^{n−½} + dt F^n / m,                 x^{n+1} = x^n + dt v^{n+½},
-//   l^{n+½} = l^{n−½} + dt tau^n,
-//   omega^{n+½} = R^{n+½} J⁻¹ R^{n+½ T} l^{n+½},   R^{n+½} = exp(½ dt [omega^{n+½}]×) R^n   (fixed point,
-//                 `rotation_iterations` passes started from omega^{n−½}),
-//   q^{n+1} = exp(½ dt omega^{n+½}) ⊗ q^n  (unit quaternion of the rotation vector dt omega^{n+½}), renormalised;
-// kinematic particles move with their prescribed v, omega (the same exp-map update), fixed ones not at all;
-// then it re-poses the shapes and evaluates F^{n+1} (zero, gravity m g on free particles, then the terms in
-// order: buoyancy, drag (if water.enabled), then System::terms). Second order in dt for translation and for
-// torque-free rotation of an asymmetric body (verification/dynamics measures the order).
-//
-// Energies (ledger()) are at the current whole step t^n, from velocities synchronised to it:
-//   v^n = ½ (v^{n−½} + v^{n+½}) with v^{n+½} = v^{n−½} + dt F^n/m  (F^n is known, so this is exact),
-//   l^n = l^{n−½} + ½ dt tau^n,   omega^n = R^n J⁻¹ R^{nT} l^n,
-//   kinetic = Σ_free ½ m |v^n|² + ½ l^n · omega^n,   gravity_potential = Σ_free −m g·x^n.
-// work_in (kinematic bodies): over each step, −½ (F^n + F^{n+1}) · dt v − ½ (tau^n + tau^{n+1}) · dt omega
-// (the work done BY the prescribed body on the rest: the force it receives is the reaction). Force terms
-// should book their dissipation over [t^n, t^{n+1}] the same trapezoidal way for an O(dt²) balance.
-//
-// Initial velocities: by default state.v/omega given to the constructor are v^0, omega^0 (whole step) and are
-// shifted to v^{−½} = v^0 − ½ dt F^0/m, l^{−½} = l^0 − ½ dt tau^0 (F^0 evaluated with v^0 as the lagged
-// velocity); with initial_velocity_half_step they are taken as v^{−½}, omega^{−½}.
-//
-// Time step: dt_auto → dt = dt_safety × estimate (stable_step.hpp, at the initial state); a given dt above the
-// estimate throws InputError("run.dt", ...) naming both numbers unless allow_unstable.
-//
-// Restart: checkpoint() returns everything the integrator owns beyond the System (time, step, dt, l^{n−½},
-// work_in, drag history, guard history). Re-creating the System exactly (state arrays including force/torque,
-// which hold F^n) and calling the restart constructor continues bit-for-bit: it does NOT re-evaluate forces.
-// Force terms in System::terms with histories must be restored by the caller before that.
-//
-// Instability: every guard.interval steps (and in check()) the InstabilityGuard runs; each passed check
-// snapshots the state, the integrator checkpoint and the System terms' history blobs (last_good()); a failed
-// check throws InstabilityError and the snapshot stays available.
+// ridgedem/integrate/simulation.hpp — explicit central-difference (leapfrog) integration of rigid bodies:
+// translation, rotation by spatial angular momentum with an exponential-map quaternion update, whole-step
+// energies, the stable step, exact restarts and the instability guard. Model: MODEL.md §6.
 #pragma once
 #include <cstdint>
 #include <deque>
@@ -84,6 +47,16 @@ struct GoodState {
   std::vector<std::vector<std::uint8_t>> term_histories;
 };
 
+/// Between steps the state holds x^n, q^n, the half-step velocities v^{n−½}, omega^{n−½}, the angular momentum
+/// l^{n−½} (integrator state) and F^n, tau^n evaluated at x^n, q^n with the lagged velocities; step() advances
+/// free particles, moves kinematic ones with their prescribed v, omega, re-poses the shapes and evaluates
+/// F^{n+1}. Initial velocities are whole-step values unless initial_velocity_half_step. A given dt above the
+/// estimate throws InputError("run.dt", ...) naming both numbers unless allow_unstable.
+/// Restart: checkpoint() returns what the integrator owns beyond the System; re-creating the System exactly
+/// (state arrays including force/torque, which hold F^n) and calling the restart constructor continues bit for
+/// bit without re-evaluating forces (terms with histories must be restored by the caller before that).
+/// Every passed guard check snapshots state, checkpoint and term histories (last_good()); a failed one throws.
+/// work_in is booked with the trapezoidal rule; force terms should book their dissipation the same way.
 class Simulation {
  public:
   /// Takes the system, chooses/validates dt, builds hydro terms, evaluates F^0 and sets the half-step velocities.
@@ -96,7 +69,7 @@ class Simulation {
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
 
-  /// Advances one step t^n -> t^{n+1} (see file comment). Throws InstabilityError from the guard.
+  /// Advances one step t^n -> t^{n+1} (class comment; MODEL.md §6). Throws InstabilityError from the guard.
   void step();
   /// Steps until time() >= t_end − dt/2 (whole steps).
   void run_until(double t_end);
@@ -109,7 +82,7 @@ class Simulation {
   System& system() { return *sys_; }
   const System& system() const { return *sys_; }
 
-  /// Energies at the current whole step t^n (see file comment). O(N); parallel-free, deterministic.
+  /// Energies at the current whole step t^n from synchronised velocities (MODEL.md §6). O(N); deterministic.
   EnergyLedger ledger() const;
   /// Velocities synchronised to the current whole step (free: as in the ledger; kinematic: prescribed).
   Vec3 velocity(std::size_t i) const;

@@ -2,7 +2,7 @@
 //
 // A ForceTerm placed between the beams and the contacts in System::terms (it adds no force). After the beams
 // have been evaluated at t^n it reads the new bond events (bonds/beam_set.hpp):
-//   * softening onset: the pair becomes a contact candidate (model.md §1.2 item 7: a softening beam no longer
+//   * softening onset: the pair becomes a contact candidate (MODEL.md §1.2 item 7: a softening beam no longer
 //     carries full compression, so contact must take over) — the broad phase is invalidated so that its next
 //     update, in the contact term of this same step, includes the pair (the exclusion predicate asks the beams);
 //   * broken: the two lateral faces the beam joined become exposed to the water (drag on rubble).

@@ -33,14 +33,14 @@ const std::vector<KeywordRule>& keyword_rules() {
       {"run.dt", "auto", false,
        "dt_safety x the stable-step estimate of the scaled scene (which scales as sqrt(lambda))"},
       {"ice.tau_f", "auto", true, "tau_f = sigma_f [P Table 2]"},
-      {"ice.G_f", "auto", true, "G_f = sigma_f^2 (cell_size_ratio h) / E (model.md 3.5 option B)"},
-      {"contact.stiffness", "auto", true, "k_V = E / (cell_size_ratio h) (model.md 4.3)"},
+      {"ice.G_f", "auto", true, "G_f = sigma_f^2 (cell_size_ratio h) / E (MODEL.md 3.5 option B)"},
+      {"contact.stiffness", "auto", true, "k_V = E / (cell_size_ratio h) (MODEL.md 4.3)"},
       {"contact.a_ref", "auto", false,
        "mean shared-face area of the tessellation: geometry-derived, it scales exactly as lambda^2 with the case"},
       {"ridging.rigid_thickness_max", "none", false, "no cap on the rigid floe thickness"},
       {"floe.cell_size", "auto", true, "cell_size = 1.5 thickness [P Table 2]"},
       {"floe.tau_f", "auto", true, "tau_f = sigma_f [P Table 2]"},
-      {"floe.G_f", "auto", true, "G_f = sigma_f^2 cell_size / E (model.md 3.5 option B)"},
+      {"floe.G_f", "auto", true, "G_f = sigma_f^2 cell_size / E (MODEL.md 3.5 option B)"},
   };
   return rules;
 }
@@ -82,7 +82,7 @@ std::vector<std::string> resolve_derived_defaults(CaseValues& values) {
     if (i == 0 && values.count("contact") && is_word(values, "contact", "stiffness", "auto")) {
       values.sections["contact"][0]["stiffness"] = E / cell;
       notes.push_back("contact.stiffness = \"auto\" resolved BEFORE scaling to " + format_number(E / cell) +
-                      " at the source scale (k_V = E / cell_size of floe[0], model.md 4.3), then scaled like any value");
+                      " at the source scale (k_V = E / cell_size of floe[0], MODEL.md 4.3), then scaled like any value");
     }
   }
   if (!values.count("ridging") || !values.count("ice")) return notes;

@@ -1,7 +1,7 @@
 // ridgedem/scene/case_scaling.hpp — Cauchy–Froude scaling of a whole case by a length factor λ.
 //
 // Model: Muchow & Polojärvi (2024) §2.2.2, Eq. 2 (h, σ, E ×λ; v ×√λ; densities, friction and g unchanged),
-// generalised by dimension (model.md §7.4): a quantity of dimension M^a L^b T^c is multiplied by λ^e with
+// generalised by dimension (MODEL.md §7.4): a quantity of dimension M^a L^b T^c is multiplied by λ^e with
 // e = 3a + b + c/2 (KeyDef::scale_exponent(); masses scale as λ³ because densities are kept). So lengths ×λ,
 // stresses, moduli and strengths ×λ, velocities ×√λ, rates ×λ^(-1/2), fracture energy ×λ², areas ×λ², times ×√λ,
 // volumetric contact stiffness ×1, densities, g, ratios and angles ×1. Which keys scale follows from the schema

@@ -505,7 +505,7 @@ void add_material_keys(std::vector<KeyDef>& k, const std::string& sec) {
     k.push_back(positive(tf));
     KeyDef gf = number(sec, "G_f", std::string("auto"), "J m^-2", kFractureEnergy,
                        "fracture energy (total dissipated per unit beam section area); \"auto\" = sigma_f² d̄ / E "
-                       "(model.md §3.5 option B: w_c = u_0 at the mean beam length d̄), which scales as λ²");
+                       "(MODEL.md §3.5 option B: w_c = u_0 at the mean beam length d̄), which scales as λ²");
     gf.type = ValueType::number_or_keyword;
     gf.allowed = {"auto"};
     k.push_back(positive(gf));
@@ -525,7 +525,7 @@ Schema make_schema() {
       {"run", false, 0, "Time stepping: step, duration, reproducibility."},
       {"water", false, 0,
        "Still water with a flat surface at z = level: buoyancy (clip at the surface) and quadratic face drag "
-       "(model.md §5)."},
+       "(MODEL.md §5)."},
       {"gravity", false, 0, "Uniform gravity g·direction acting at every centroid."},
       {"body", true, 0,
        "One rigid convex body per table. Its mass and inertia follow from the shape and density (exact polyhedral "
@@ -537,16 +537,16 @@ Schema make_schema() {
        "Needs [ice]; [contact] is optional (defaults). A case has [ridging] or at least one [[body]].",
        true},
       {"ice", false, 0, "Material of the deformable ice: density, elasticity, strength, fracture energy, beam models "
-                        "(bonds/, model.md §2–3).", true},
+                        "(bonds/, MODEL.md §2–3).", true},
       {"floe", true, 0,
-       "One deformable ice floe per table (scene/floe_builder.hpp, model.md §1.2, §2): the rectangle x ∈ [0, "
+       "One deformable ice floe per table (scene/floe_builder.hpp, MODEL.md §1.2, §2): the rectangle x ∈ [0, "
        "length], y ∈ [0, width] of the floe's own frame, cut into CVT Voronoi prisms of the given thickness and "
        "joined across every shared face by a co-rotational Timoshenko beam of the floe's ice material. The frame's "
        "origin is the rear-left corner AT THE WATERLINE of a floe floating at rest (bottom at −ρ_i/ρ_w·thickness; at "
        "the bottom when water.enabled = false), placed at `position` and turned by the axis-angle orientation about "
        "it. All floes share one beam set, so their beam models (damping, criterion, softening, damping_ratio) must "
        "agree. Floes and [[body]] bodies touch through [contact]."},
-      {"contact", false, 0, "Polyhedral contact (contact/, model.md §4): force law, stiffness, damping, plastic "
+      {"contact", false, 0, "Polyhedral contact (contact/, MODEL.md §4): force law, stiffness, damping, plastic "
                             "limit, friction. Used with [ridging] or [[floe]] (present with its defaults when "
                             "omitted), or with [[body]] bodies alone when given.", true,
        {"ridging", "floe"}},
@@ -776,7 +776,7 @@ Schema make_schema() {
                        "pushed distances δ at which ridge profiles are recorded (/profiles); D and W are in /series always");
     pd.type = ValueType::vector;
     k.push_back(nonneg(pd));
-    ratio("ridging", "profile_bin_ratio", 0.5, "profile bin width and line half-width / cell size (model.md §7.3)");
+    ratio("ridging", "profile_bin_ratio", 0.5, "profile bin width and line half-width / cell size (MODEL.md §7.3)");
   }
 
   // [ice]
@@ -792,7 +792,7 @@ Schema make_schema() {
     law.allowed = {"volume_potential", "volume_linear"};
     k.push_back(unscaled(law));
     KeyDef kv = number("contact", "stiffness", std::string("auto"), "N m^-3", kVolStiffness,
-                       "volumetric stiffness k_V; \"auto\" = E / d̄ (model.md §4.3)");
+                       "volumetric stiffness k_V; \"auto\" = E / d̄ (MODEL.md §4.3)");
     kv.type = ValueType::number_or_keyword;
     kv.allowed = {"auto"};
     k.push_back(positive(kv));
@@ -801,13 +801,13 @@ Schema make_schema() {
     ar.type = ValueType::number_or_keyword;
     ar.allowed = {"auto"};
     k.push_back(positive(ar));
-    KeyDef z = number("contact", "damping_ratio", 0.3, "", kNone, "contact damping ratio ζ_c (not in the paper; model.md §4.3)");
+    KeyDef z = number("contact", "damping_ratio", 0.3, "", kNone, "contact damping ratio ζ_c (not in the paper; MODEL.md §4.3)");
     k.push_back(nonneg(z));
     KeyDef sp = number("contact", "plastic_limit", 40e3, "Pa", kStress, "plastic limit σ_p on the contact area [P Table 2]");
     k.push_back(nonneg(sp));
     KeyDef mu = number("contact", "friction", 0.6, "", kNone, "ice–ice Coulomb friction μ [P Table 2]");
     k.push_back(nonneg(mu));
-    KeyDef at = number("contact", "tangential_ratio", 0.5, "", kNone, "tangential / normal contact stiffness (model.md §4.3)");
+    KeyDef at = number("contact", "tangential_ratio", 0.5, "", kNone, "tangential / normal contact stiffness (MODEL.md §4.3)");
     k.push_back(nonneg(at));
     KeyDef tq = typed(ValueType::string, "contact", "torque", std::string("exact"),
                       "elastic torque: exact derivative of the potential, or the paper's centroid lever arm");

@@ -8,7 +8,7 @@
 // parsing code.
 //
 // Dimensions: a quantity of dimension M^a L^b T^c scales under Cauchy–Froude similarity with length factor λ
-// (densities and g unchanged, model.md §7.4) by λ^(3a + b + c/2); KeyDef::scale_exponent() returns that
+// (densities and g unchanged, MODEL.md §7.4) by λ^(3a + b + c/2); KeyDef::scale_exponent() returns that
 // exponent. Keys that are not physical quantities (counts, seeds, wall-clock intervals, file names) have
 // `scaled = false`.
 //

@@ -43,7 +43,7 @@ void read_material(const CaseValues& v, const char* sec, std::size_t index, doub
   const Value& tf = v.at(sec, "tau_f", index);
   m.tau_f = std::holds_alternative<double>(tf) ? std::get<double>(tf) : m.sigma_f;
   const Value& gf = v.at(sec, "G_f", index);
-  // "auto": model.md §3.5 option B (w_c = u_0 at the mean beam length d̄); bonds/ takes G_f as the total
+  // "auto": MODEL.md §3.5 option B (w_c = u_0 at the mean beam length d̄); bonds/ takes G_f as the total
   // dissipated energy per unit area, sigma_f^2 d̄/(2E) + sigma_f u_0/2 = sigma_f^2 d̄ / E.
   m.G_f = std::holds_alternative<double>(gf) ? std::get<double>(gf) : m.sigma_f * m.sigma_f * cell_size / m.E;
   o.damping = v.string(sec, "damping", index);

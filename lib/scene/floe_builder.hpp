@@ -1,4 +1,4 @@
-// ridgedem/scene/floe_builder.hpp — a deformable ice floe as particles and beams (model.md §1.2, §2.1).
+// ridgedem/scene/floe_builder.hpp — a deformable ice floe as particles and beams (MODEL.md §1.2, §2.1).
 //
 // The floe is tessellated (geometry/floe_tessellation.hpp), each Voronoi prism becomes one particle (exact mass
 // properties, body frame = principal frame), and every pair of cells sharing a lateral face gets one beam

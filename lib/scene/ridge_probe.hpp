@@ -1,4 +1,4 @@
-// ridgedem/scene/ridge_probe.hpp — the measurements of the ridging experiment (paper §2.2, §3.1; model.md §7.2–7.3).
+// ridgedem/scene/ridge_probe.hpp — the measurements of the ridging experiment (paper §2.2, §3.1; MODEL.md §7.2–7.3).
 //
 //   * ridging force F = x-component of the contact force on the rigid floe (as in the paper); pusher force =
 //     the x-force the kinematic strip must apply, −Σ_strip F_x (the quantity the experiments measured);

@@ -146,9 +146,9 @@ RidgingScene build_ridging(const RidgingParams& p, integrate::System& sys) {
   rs.n_beams = floe.beams.size();
   auto beams = std::make_unique<bonds::BeamSet>(std::move(floe.beams), sys.state, p.beam_options);
   contact::ContactParams cp = p.contact;
-  if (!(cp.k_v > 0.0)) cp.k_v = p.material.E / p.cell_size;  // model.md §4.3: k_V = E / l_c
+  if (!(cp.k_v > 0.0)) cp.k_v = p.material.E / p.cell_size;  // MODEL.md §4.3: k_V = E / l_c
   if (!(cp.a_ref > 0.0)) {
-    // model.md §4.3: A_ref = the mean shared-face area of the floe (h b̄), taken from the tessellation.
+    // MODEL.md §4.3: A_ref = the mean shared-face area of the floe (h b̄), taken from the tessellation.
     double a = 0.0;
     for (const auto& f : floe.tessellation.faces) a += f.area;
     cp.a_ref = floe.tessellation.faces.empty() ? p.h * p.cell_size / std::sqrt(3.0) : a / floe.tessellation.faces.size();

@@ -1,16 +1,16 @@
 // ridgedem/scene/ridging_setup.hpp — the ridging experiment of Muchow & Polojärvi (2024) §2.2 as a scene.
 //
-// Frame (model.md §0): x = pushing direction, y = across the channel (ridge length L = floe width), z up, still
+// Frame (MODEL.md §0): x = pushing direction, y = across the channel (ridge length L = floe width), z up, still
 // water at z = z_w. Built from a few numbers (RidgingParams, every dimensional value explicit, SI):
 //   * the deformable floe: a CVT-tessellated sheet x ∈ [0, L_f], y ∈ [0, W], thickness h, floating at its
 //     hydrostatic level (z ∈ [z_w − ρ_i/ρ_w h, z_w + (1 − ρ_i/ρ_w) h]), uneven front edge at x = L_f (whole
 //     cells, seeded profile), joined by beams; pushed at constant velocity v by a KINEMATIC REAR STRIP: the
-//     cells whose centroid lies within `pusher_strip` of the rear edge move with v e_x and no rotation (model.md
+//     cells whose centroid lies within `pusher_strip` of the rear edge move with v e_x and no rotation (MODEL.md
 //     §7.1 default; it mimics the pusher plate of the experiments); every other cell starts with v e_x too, so
 //     there is no start-up shock;
 //   * the rigid floe: one FIXED convex polyhedron of thickness t_r (4 h, capped by a maximum in the case) at its
 //     hydrostatic level, spanning the channel and the side floes, whose even front edge slopes DOWN AND AWAY from
-//     the moving floe at `rigid_slope` from the horizontal (undercut ramp, model.md §7.1: the top front corner at
+//     the moving floe at `rigid_slope` from the horizontal (undercut ramp, MODEL.md §7.1: the top front corner at
 //     x_r, the bottom front corner at x_r + t_r / tan(slope)), so incoming ice is driven down and under it;
 //   * side floes (default): two FIXED boxes of thickness h at the same level along the channel, separated from
 //     the deformable floe by the lateral gap (1 cm at lab scale);

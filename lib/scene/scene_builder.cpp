@@ -99,7 +99,7 @@ void build_floes_and_contact(const CaseSpec& spec, integrate::System& sys, Built
   double ref_length = 0.0;
   if (!spec.floes.empty()) {
     ref_length = spec.floes.front().floe.tessellation.mean_size;
-    if (!(cp.k_v > 0.0)) cp.k_v = spec.floes.front().floe.material.E / ref_length;  // model.md §4.3: k_V = E / d̄
+    if (!(cp.k_v > 0.0)) cp.k_v = spec.floes.front().floe.material.E / ref_length;  // MODEL.md §4.3: k_V = E / d̄
     if (!(cp.a_ref > 0.0) && face_count > 0) cp.a_ref = face_area_sum / static_cast<double>(face_count);
     if (!(cp.a_ref > 0.0))  // single-cell floes: the section a cell of size d̄ would have (h d̄ / √3)
       cp.a_ref = (spec.floes.front().floe.tessellation.z_top - spec.floes.front().floe.tessellation.z_bottom) *

@@ -1,4 +1,4 @@
-// Rung `beam` — beam failure and cohesive softening (model.md §3).
+// Rung `beam` — beam failure and cohesive softening (MODEL.md §3).
 //
 // Claims and references:
 // 1. A beam pulled apart quasi-statically (displacement control, all other DOFs held) follows the linear

@@ -5,7 +5,7 @@
 // further rigid motion Q only rotates the loads (f -> Q f, m -> Q m); (3) the end loads are exactly
 // equilibrated (sum of forces and of moments about the origin vanish); (4) swapping the node order (i, j) ->
 // (j, i) at creation gives the same particle loads.
-// Reference: exact properties of Crisfield's co-rotational kinematics (Crisfield 1990; model.md §2.3): the
+// Reference: exact properties of Crisfield's co-rotational kinematics (Crisfield 1990; MODEL.md §2.3): the
 // element frame and local rotations depend on relative quantities only, and the shears balance the end moments
 // over the current chord.
 // Tolerances: all statements are exact in exact arithmetic. Round-off of the kinematics is a few ulps per

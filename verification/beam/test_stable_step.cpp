@@ -1,7 +1,7 @@
 // Rung `beam` — the stable explicit time step of a damped bonded pair, predicted vs measured.
 //
 // Claim: for central differences with the damping force evaluated at the lagged velocity v^{n-1/2} (standard
-// explicit DEM, model.md §6), a mode of frequency omega and damping ratio zeta is stable iff
+// explicit DEM, MODEL.md §6), a mode of frequency omega and damping ratio zeta is stable iff
 //   dt <= (2/omega)(sqrt(1 + zeta^2) - zeta)
 // (from the characteristic polynomial z^2 + (W^2 + 2 zeta W - 2) z + (1 - 2 zeta W), W = omega dt: Jury's
 // condition p(-1) >= 0 gives W^2 + 4 zeta W <= 4; Belytschko & Hughes 1983). BeamSet::stability evaluates each

@@ -1,7 +1,7 @@
 // Rung `buoyancy` — face-based quadratic drag (hydro/drag.hpp): closed forms and terminal velocity.
 //
 // Claims and references:
-//  1. Translation along a face normal: F = −½ rho_w C_d A |v| v with A the wetted face area (model.md §5),
+//  1. Translation along a face normal: F = −½ rho_w C_d A |v| v with A the wetted face area (MODEL.md §5),
 //     no torque — exact (round-off, kRoundoff relative). Oblique translation of an axis-aligned box at angle α:
 //     F = −½ rho_w C_d u² (A_x cos²α e_x − A_z sin²α e_z) (each advancing face contributes its own u_n²): the
 //     documented shape factor versus ½ rho_w C_d A_⊥ u² — exact.

@@ -1,7 +1,7 @@
 // Rung `buoyancy` — a floating box: equilibrium draft, settling with drag, heave period, stable-step estimate.
 //
 // Claims and references (Archimedes; small heave of a wall-sided body, e.g. Newman 1977, Marine
-// Hydrodynamics, §6.16, without added mass, which the model omits — model.md §5):
+// Hydrodynamics, §6.16, without added mass, which the model omits — MODEL.md §5):
 //  1. A box of height h and density rho_i floats at draft d = (rho_i / rho_w) h: started exactly there at rest,
 //     it does not move (force balance to round-off, kAccumulated).
 //  2. Released a0 = 5 cm too high (less than the 7 cm freeboard: wall-sided throughout) with drag (C_d = 1) it

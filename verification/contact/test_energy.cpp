@@ -1,7 +1,7 @@
 // needs: overlap integrate
 // Rung `contact` — energy conservation of undamped, unplastic impacts; linear and angular momentum.
 //
-// Claim (model.md §4.3, Feng 2021): with W(V) = k_V V^2/(2 A_ref) the elastic contact force -W'(V) S and the
+// Claim (MODEL.md §4.3, Feng 2021): with W(V) = k_V V^2/(2 A_ref) the elastic contact force -W'(V) S and the
 // exact torque -W'(V) dV/dtheta derive from a potential of the poses, so an impact without damping,
 // plasticity or friction conserves kinetic + contact energy up to the time-integration error, which vanishes
 // as dt -> 0. Measured: the relative kinetic-energy change across a whole impact (bodies apart before and

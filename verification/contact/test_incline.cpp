@@ -1,7 +1,7 @@
 // needs: overlap integrate
 // Rung `contact` — a block on an incline: Coulomb stick and slip.
 //
-// Claim (Coulomb friction; model.md §4.3 tangential spring with cap mu f_n): a block resting on a fixed
+// Claim (Coulomb friction; MODEL.md §4.3 tangential spring with cap mu f_n): a block resting on a fixed
 // incline of angle theta under gravity g sticks when tan theta < mu and otherwise slides with the constant
 // acceleration a = g (sin theta - mu cos theta) (rigid-body statics/dynamics, e.g. Meriam & Kraige, Dynamics,
 // §3/4). The normal contact is damped (zeta_c = 0.5) so the normal bounce dies within ~0.05 s.

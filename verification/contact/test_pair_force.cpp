@@ -1,6 +1,6 @@
 // Rung `contact` — the per-contact force law on synthetic overlaps (no narrow phase needed).
 //
-// Claims (model.md §4.3; pair_force.hpp):
+// Claims (MODEL.md §4.3; pair_force.hpp):
 //  1. Registry: both laws are registered by name; an unknown name throws InputError listing the known ones.
 //  2. Elastic part: volume_potential gives F_i = -k_V V/A_ref S exactly (W = k_V V^2/(2 A_ref)); volume_linear
 //     gives |F| = k_V V along S/|S|. F_j = -F_i and the "exact" torques sum (with the forces' moments) to zero
@@ -182,7 +182,7 @@ TEST_CASE("restitution of the no-tension spring-dashpot matches the closed form"
     CHECK(errs.back() < 0.015 * e_exact);
     CHECK(order > 0.8);  // at least first order; the event (force -> 0) falls between steps, so the
                          // error coefficient oscillates and pairs show 1.0-2.2 (reported in INFO)
-    if (zeta == 0.3) CHECK(std::abs(e_exact - 0.45) < 0.01);  // model.md §4.3: "≈ 0.45, not 0.37"
+    if (zeta == 0.3) CHECK(std::abs(e_exact - 0.45) < 0.01);  // MODEL.md §4.3: "≈ 0.45, not 0.37"
   }
 }
 

@@ -1,13 +1,13 @@
 // needs: overlap integrate
 // Rung `contact` — restitution against the damping ratio, and the plastic cap, on real polyhedral contacts.
 //
-// Claim 1 (model.md §4.3): a box hitting a fixed wall face to face (A_c constant, V = A_c delta) with the
+// Claim 1 (MODEL.md §4.3): a box hitting a fixed wall face to face (A_c constant, V = A_c delta) with the
 // volume_potential law and damping ratio zeta_c rebounds with the restitution of the linearised no-tension
 // spring-dashpot, k = k_V A_c^2/A_ref, c = 2 zeta sqrt(m k): e(zeta) from the closed-form ODE integrated by
 // RK4 (contact_scene.hpp; error < 1e-8). Tolerance 2 % at omega dt = 0.02: the DEM step is first order in dt
 // for the dashpot (test_pair_force measures ~1 %/(omega dt = 0.06)), so 2 % is ~3x the expected error.
 // Both laws (k = k_V A_c for volume_linear) are checked: c_n must follow each law's own stiffness.
-// Claim 2 (Hopkins 1992; model.md §4.3): with sigma_p > 0 no contact's normal force ever exceeds
+// Claim 2 (Hopkins 1992; MODEL.md §4.3): with sigma_p > 0 no contact's normal force ever exceeds
 // sigma_p A_c (round-off), and without damping the kinetic energy lost in the impact equals the recorded
 // plastic work to 1 % (O(dt) booking; test_pair_force shows the order), and the ledger closes the same way.
 #include <catch2/catch.hpp>

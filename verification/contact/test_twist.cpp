@@ -8,7 +8,7 @@
 // legs s (1 - tan(theta/2)) and s (cos theta + sin theta - 1)/cos theta (s = a/2), so
 //   A(theta) = a^2 - 2 s^2 (1 - tan(theta/2)) (cos theta + sin theta - 1) / cos theta,   V = delta A(|theta|),
 // with A'(0+) = -a^2/2: V has a kink (a maximum) at the aligned position. The exact torque on B is
-// tau_B = -W'(V) dV/dtheta_B (model.md §4.3), so tau_Bz = +g delta a^2/2 sign(theta) (1 + O(theta)): it turns B
+// tau_B = -W'(V) dV/dtheta_B (MODEL.md §4.3), so tau_Bz = +g delta a^2/2 sign(theta) (1 + O(theta)): it turns B
 // FURTHER away from alignment (the potential W(V) is largest when aligned), a destabilising torque of lever
 // delta/2 times the elastic force, which jumps by g delta a^2 across theta = 0. With the "centroid" lever the
 // elastic force acts along the normal through the overlap centroid, so its twist torque is zero. Neither law

@@ -2,7 +2,7 @@
 // measured by test_floe_moduli.cpp (which asserts that they stay there) and used by the other floe rungs.
 //
 // Lattice: CVT prisms (geometry/floe_tessellation.hpp) with mean neighbour distance dbar = 1.5 h (the paper's
-// lab-scale ratio), beams b x h Timoshenko with input E, nu = 0.3 (model.md §2). Strip 24 dbar x 8 dbar, seeds
+// lab-scale ratio), beams b x h Timoshenko with input E, nu = 0.3 (MODEL.md §2). Strip 24 dbar x 8 dbar, seeds
 // 1..5, free-free, dynamic relaxation to a relative residual 1e-9.
 #pragma once
 

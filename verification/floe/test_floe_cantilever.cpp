@@ -2,7 +2,7 @@
 //
 // Claim: a strip of cells (18 m x 6 m, h = 1 m, dbar = 1.5 m, ~55 cells) clamped at its rear edge cells and
 // loaded by a downward end force P (spread over the front edge cells by edge length) first reaches the beam
-// failure criterion (model.md §3.2-3.3: sigma = N/A + |M2|/W2 + |M3|/W3 at the worst corner, Schreyer parabola
+// failure criterion (MODEL.md §3.2-3.3: sigma = N/A + |M2|/W2 + |M3|/W3 at the worst corner, Schreyer parabola
 // with tau_f = sigma_f) at the root, in tension, at a load P_fail close to the strength-of-materials value
 //   P_pred = sigma_f W h^2 / (6 a),   a = x_load - x_root
 // (the root moment P a reaching the elastic section moment sigma_f W h^2/6 of the full floe section; x_root is the

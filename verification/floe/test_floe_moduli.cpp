@@ -1,8 +1,8 @@
 // Rung `beam` (floe level) — effective Young's modulus and bending stiffness of the tessellated floe lattice.
 //
-// Claim: the CVT beam lattice of scene/floe_builder.hpp (model.md §1.2, §2) behaves, away from its ends, like an
+// Claim: the CVT beam lattice of scene/floe_builder.hpp (MODEL.md §1.2, §2) behaves, away from its ends, like an
 // isotropic plate with E_eff = 0.768 E (in-plane) and plate rigidity D_eff = 0.824 D, D = E h^3/(12(1 - nu^2)),
-// nu = 0.3 input (out-of-plane), for dbar = 1.5 h. These need not be 1: model.md §2.1 notes that a triangular
+// nu = 0.3 input (out-of-plane), for dbar = 1.5 h. These need not be 1: MODEL.md §2.1 notes that a triangular
 // lattice of axial springs alone has E_eff = 2/3 E and that beam bending/shear raise it; Lilja et al. (2019b)
 // measured such factors but their numbers were not retrievable, so this rung MEASURES them (values in
 // floe_reference.hpp, used by test_floe_plate and test_floe_cantilever) and asserts that they stay there.

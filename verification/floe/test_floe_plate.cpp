@@ -5,7 +5,7 @@
 // gravity + buoyancy + drag from lib/hydro, beams with their default damping) loaded by a point force P at the
 // centre cell comes to rest with the centre deflection of a thin elastic plate on an elastic foundation,
 //   w0 = P / (8 sqrt(D k)),  k = rho_w g,  l = (D/k)^(1/4)   (Hertz 1884; Timoshenko & Woinowsky-Krieger 1959,
-//   Theory of Plates and Shells §57), model.md §11,
+//   Theory of Plates and Shells §57), MODEL.md §11,
 // with D = D_eff = kPlateRigidityRatio x E h^3/(12(1 - nu^2)) the lattice's measured plate rigidity
 // (test_floe_moduli, floe_reference.hpp). E is chosen so that l = 4 dbar = 6 m; the half-width 24 m = 4 l
 // (the infinite-plate field there is ~3 % of w0 and the free-edge correction at the centre is ~e^{-4/sqrt2}

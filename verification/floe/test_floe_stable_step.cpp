@@ -9,7 +9,7 @@
 //
 // Claim: for a small tessellated floe (7.5 m x 4.5 m, dbar = 1.5 m, h = 1 m, E = 1 GPa, 17 cells, the cell
 // nearest the centre fixed so that there are no rigid-body modes) with the default beam damping
-// (stiffness-proportional, zeta = 0.75 on each beam's two-particle axial mode, model.md §2.4) the Simulation's
+// (stiffness-proportional, zeta = 0.75 on each beam's two-particle axial mode, MODEL.md §2.4) the Simulation's
 // stable-step estimate (integrate/stable_step.hpp: min over beams of the damped two-particle limit
 // (2/omega)(sqrt(1+zeta^2) - zeta)) is SAFE, i.e. <= the actual central-difference limit, and not absurdly
 // conservative; a step just above the actual limit is caught by the InstabilityGuard as an InstabilityError with
@@ -21,7 +21,7 @@
 // Tolerances: bisection to 2^-14 relative; the run-based and linearised limits agree within 2 % (the run-based
 //   test cannot see growth slower than 1e3 over 3000 steps, i.e. |lambda| - 1 < 2.3e-3, which near the limit is
 //   a fraction of a percent in dt). "Not absurdly conservative": estimate >= 0.25 x measured (the lattice modes
-//   of a particle with ~5 beams are ~sqrt(5/2) faster than a two-particle mode and carry more damping: model.md §6
+//   of a particle with ~5 beams are ~sqrt(5/2) faster than a two-particle mode and carry more damping: MODEL.md §6
 //   expects ~2x). "Just above": 1.05 x dt_run, where the growth per step is already large; the guard checks
 //   every 100 steps.
 #include <catch2/catch.hpp>

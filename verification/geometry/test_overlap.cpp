@@ -2,7 +2,7 @@
 //
 // Claims and references:
 //  1. Two axis-aligned boxes: I is the box of the interval intersections (closed form V, centroid), and
-//     S = Σ over the faces of I on ∂A of A_f n_f (model.md §4.2).
+//     S = Σ over the faces of I on ∂A of A_f n_f (MODEL.md §4.2).
 //  2. Exactness: for random rotated pairs of every contact type (face–face, edge–face, vertex–face, edge–edge,
 //     deep) of rubble (hulls of 12 random points), boxes and floe prisms, V and the centroid agree with an
 //     independent exact oracle: CGAL::halfspace_intersection_3 on the 2 × F face planes with the exact-

@@ -1,5 +1,5 @@
 // Rung `geometry` — the y-periodic floe tessellation (floe_tessellation.hpp, periodic_y; the ridging scene's
-// `lateral = "periodic"`, model.md §7.1 "periodic boundaries along the ridge length").
+// `lateral = "periodic"`, MODEL.md §7.1 "periodic boundaries along the ridge length").
 //
 // Claims and independent references:
 //  1. Voronoi property, checked by brute force (independent of the tessellator's Delaunay bookkeeping): every

@@ -1,4 +1,4 @@
-// Rung `geometry` — floe tessellation: 2D centroidal Voronoi prisms and their shared faces (model.md §1.2, §2.1).
+// Rung `geometry` — floe tessellation: 2D centroidal Voronoi prisms and their shared faces (MODEL.md §1.2, §2.1).
 //
 // Claims and independent references:
 //  1. Partition: the prisms tile the floe, Σ V_i = L_f·W·h, every cell convex with V_i = A_i·h > 0. Exact up to
@@ -15,11 +15,11 @@
 //     end E is bounded below by Fejes Tóth's sum-of-moments theorem (a rectangle is a convex polygon with ≤ 6
 //     sides): E ≥ N·2G·(A/N)² with G = 5/(36√3) the dimensionless second moment of the regular hexagon; a CVT
 //     exceeds it only by boundary layers and residual disorder, a few per cent here (we allow 5 %).
-//  4. Size: the realised mean neighbour (centroid–centroid) distance is within 2 % of d̄ (model.md §1.2 item 2;
+//  4. Size: the realised mean neighbour (centroid–centroid) distance is within 2 % of d̄ (MODEL.md §1.2 item 2;
 //     the correction passes aim at 1 %).
 //  5. Reproducibility: the same seed gives the same floe bit for bit (also with 1 vs 2 OpenMP threads), a
 //     different seed a different one.
-//  6. Uneven front (model.md §1.2 item 5): no generator beyond L_f + a(y) ≤ L_f + A, the front varies by a
+//  6. Uneven front (MODEL.md §1.2 item 5): no generator beyond L_f + a(y) ≤ L_f + A, the front varies by a
 //     sizeable fraction of d̄ along y, the rear (x = 0) and lateral (y = 0, W) edges are straight and fully covered.
 //  7. Convergence: at a converged CVT the generators coincide with the centroids, RMS |c − z| < tol·d̄.
 #include <catch2/catch.hpp>
@@ -43,7 +43,7 @@ constexpr double kHexG = 5.0 / (36.0 * 1.7320508075688772);  // dimensionless se
 
 FloeTessellationParams small_floe(std::uint64_t seed = 3) {
   FloeTessellationParams p;
-  const double h = 0.095;  // LS thickness [m] (model.md §1.2: d̄ = 1.5 h)
+  const double h = 0.095;  // LS thickness [m] (MODEL.md §1.2: d̄ = 1.5 h)
   p.length = 3.0;
   p.width = 2.0;
   p.mean_size = 1.5 * h;

@@ -6,7 +6,7 @@
 // path (e.g. "body[1].density") and whose message names the value and what was expected; (2) --set overrides
 // are applied before validation; (3) the resolved case text (every value explicit) reads back to identical
 // values (exact: doubles are written in shortest round-trip form), and is a fixed point of read -> write;
-// (4) the schema's physical dimensions give the Cauchy–Froude exponents of model.md §7.4
+// (4) the schema's physical dimensions give the Cauchy–Froude exponents of MODEL.md §7.4
 // (λ^(3M + L + T/2): lengths 1, velocities ½, times ½, densities 0, g 0, angular velocity −½).
 // Reference: the schema in lib/scene/case_schema.cpp; TOML v1.0.0 syntax. All checks are exact (string and
 // bit equality); there is no tolerance.

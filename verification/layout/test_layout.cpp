@@ -19,7 +19,7 @@ using namespace ridgedem::layout;
 namespace fs = std::filesystem;
 
 TEST_CASE("the outside-reference rule fires on every kind of outside path", "[layout]") {
-  CHECK(outside_references("README.md", "see `../shared/design/model.md`").size() == 2);  // the name and the climb
+  CHECK(outside_references("README.md", "see `../shared/design/MODEL.md`").size() == 2);  // the name and the climb
   CHECK(outside_references("lib/x/y.cpp", "// ../shared/z").size() == 1);  // lib/shared is inside, the name is not
   CHECK(outside_references("bench/x.cpp", "// /work/shared/bench/README.md").size() == 1);
   CHECK(outside_references("cases/a/case.toml", "mesh = \"/home/me/box.obj\"").size() == 1);

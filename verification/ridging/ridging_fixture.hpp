@@ -1,7 +1,7 @@
 // verification/ridging/ridging_fixture.hpp — a small lab-scale ridging scene shared by the ridging tests.
 // Set S1 material (paper Table 1: h = 0.095 m, E = 27 MPa, sigma_f = 10 kPa) and Table 2 (rho_i 930, rho_w 1000,
 // zeta 0.75, nu 0.3, tau_f = sigma_f, mean cell size 1.5 h, sigma_p 40 kPa, mu 0.6, C_d 1), on a floe of 1 m × 2 m so
-// that the run takes seconds. Fracture energy: model.md §3.5 option B (w_c = u_0 in the linear law) dissipates in
+// that the run takes seconds. Fracture energy: MODEL.md §3.5 option B (w_c = u_0 in the linear law) dissipates in
 // total sigma_f^2 d/(2E) + sigma_f u_0/2 = sigma_f^2 d / E per unit area (d = mean beam length); bonds/ takes G_f as
 // the TOTAL dissipated energy per unit area, so that is the value given here.
 #pragma once

@@ -1,4 +1,4 @@
-# Rung `similarity` (case scaling): `ridgedem scale` and scene/case_scaling (paper Eq. 2, model.md §7.4).
+# Rung `similarity` (case scaling): `ridgedem scale` and scene/case_scaling (paper Eq. 2, MODEL.md §7.4).
 # Each test_<x>.cpp is its own executable; scale_cli.sh runs the real command line. Label `similarity`.
 file(GLOB _tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(t ${_tests})

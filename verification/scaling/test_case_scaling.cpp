@@ -1,5 +1,5 @@
 // Rung `similarity` (scaling of case files) — `ridgedem scale` / scene::scale_case (paper §2.2.2, Eq. 2;
-// model.md §7.4; scene/case_scaling.hpp).
+// MODEL.md §7.4; scene/case_scaling.hpp).
 //
 // Claims and references:
 // (1) λ = 4: every dimensional key is multiplied by EXACTLY λ^e = 2^(2e), e = 3M + L + T/2 from the schema's
@@ -199,7 +199,7 @@ TEST_CASE("lambda = 4 multiplies every dimensional key by exactly 2^(2e); the re
     const CaseValues back = read_values(io::resolved_case_text(scaled.values));
     CHECK(io::first_difference(back, scaled.values) == "");
   }
-  // Spot checks of the exponents that matter most (paper Eq. 2 and model.md §7.4).
+  // Spot checks of the exponents that matter most (paper Eq. 2 and MODEL.md §7.4).
   const auto s = scene::scale_case(read_values(kRidging), scene::case_schema(), 4.0).values;
   CHECK(s.number("ridging", "h") == 0.2);
   CHECK(s.number("ice", "E") == 108e6);

@@ -1,4 +1,4 @@
-// Rung `similarity` — Cauchy–Froude similarity of the ridging simulation (paper §2.2.2, Eq. 2–3; model.md §7.4).
+// Rung `similarity` — Cauchy–Froude similarity of the ridging simulation (paper §2.2.2, Eq. 2–3; MODEL.md §7.4).
 //
 // Claim: a scene and its exact twin scaled by λ (lengths ×λ, E and all strengths ×λ, velocities ×√λ, G_f ×λ²,
 // densities, friction, ratios and g unchanged; the time step follows from the scaled stability estimate ×√λ)
