@@ -155,4 +155,22 @@ std::vector<Finding> layer_violations(std::string_view rel_path, std::string_vie
   return out;
 }
 
+std::string cmake_project_version(std::string_view cmakelists) {
+  static const std::regex kProject(R"(project\s*\(\s*[A-Za-z0-9_]+[^)]*\bVERSION\s+([0-9][0-9A-Za-z.]*))");
+  const std::string s(cmakelists);
+  std::smatch m;
+  return std::regex_search(s, m, kProject) ? m[1].str() : std::string{};
+}
+
+std::string cff_version(std::string_view cff) {
+  std::string out;
+  for_each_line(cff, [&](int, std::string_view line) {
+    if (!out.empty() || !line.starts_with("version:")) return;  // top level only: nested keys are indented
+    std::string v(line.substr(8));
+    const auto b = v.find_first_not_of(" \t\"'"), e = v.find_last_not_of(" \t\"'\r");
+    out = b == std::string::npos ? std::string{} : v.substr(b, e - b + 1);
+  });
+  return out;
+}
+
 }  // namespace ridgedem::layout

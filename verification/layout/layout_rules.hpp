@@ -38,4 +38,10 @@ bool may_include(std::string_view from, std::string_view to);
 /// lib/ folder the rule does not know is itself a finding (add it to the order here and in the README).
 std::vector<Finding> layer_violations(std::string_view rel_path, std::string_view text);
 
+/// The version in `project(<name> VERSION x.y.z ...)` of a CMakeLists.txt text, or "" when there is none.
+std::string cmake_project_version(std::string_view cmakelists);
+
+/// The top-level `version:` of a CITATION.cff text (quotes stripped), or "" when there is none.
+std::string cff_version(std::string_view cff);
+
 }  // namespace ridgedem::layout

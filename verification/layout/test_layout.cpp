@@ -84,6 +84,24 @@ TEST_CASE("the include rule fires on an include up the order, through ../ too, a
   CHECK(layer_violations("verification/x/test.cpp", "#include \"cli/args.hpp\"\n").empty());
 }
 
+TEST_CASE("CITATION.cff names the version of CMakeLists.txt", "[layout]") {
+  CHECK(cmake_project_version("cmake_minimum_required(VERSION 3.25)\nproject(ridgedem VERSION 0.1.0 LANGUAGES C CXX)") ==
+        "0.1.0");
+  CHECK(cmake_project_version("project(x LANGUAGES CXX)").empty());
+  CHECK(cff_version("cff-version: 1.2.0\nversion: \"0.2.1\"\nreferences:\n  - version: 9\n") == "0.2.1");
+  CHECK(cff_version("cff-version: 1.2.0\n").empty());
+  const fs::path root(RIDGEDEM_SOURCE_DIR);
+  auto slurp = [](const fs::path& p) {
+    std::ifstream in(p);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  };
+  const std::string want = cmake_project_version(slurp(root / "CMakeLists.txt"));
+  REQUIRE_FALSE(want.empty());
+  CHECK(cff_version(slurp(root / "CITATION.cff")) == want);
+}
+
 namespace {
 
 // Every file of the repository the walk reads, as (relative path, text); build output and git data skipped.
