@@ -1,6 +1,7 @@
 # ridgedem_module(NAME [DEPS dep...] [PUBLIC_LIBS lib...])
 #   One static library per lib/ folder (ridgedem_<NAME>), sources globbed from that folder. Link dependencies
-#   encode the one-way import rule: core <- geometry <- {bonds, contact, hydro} <- integrate <- scene <- {io, analysis} <- cli.
+#   encode the one-way import rule: core <- geometry <- {bonds, contact, hydro} <- integrate <- scene <- io <- run <- cli,
+#   analysis beside run (reads core, geometry, scene, io). The `layout` rung checks the #includes against it.
 function(ridgedem_module NAME)
   cmake_parse_arguments(M "" "" "DEPS;PUBLIC_LIBS;PRIVATE_LIBS" ${ARGN})
   file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
@@ -37,7 +38,7 @@ function(ridgedem_rung)
   endif()
   target_include_directories(${R_NAME} PRIVATE ${PROJECT_SOURCE_DIR}/verification)
   target_compile_definitions(${R_NAME} PRIVATE RIDGEDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                                RIDGEDEM_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+                                                RIDGEDEM_DATA_DIR="${PROJECT_SOURCE_DIR}/bench/data")
   if(R_SLOW AND RIDGEDEM_SKIP_SLOW)
     return()
   endif()
