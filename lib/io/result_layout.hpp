@@ -10,13 +10,16 @@
 //                    each dataset has a string attribute "unit"
 //   /snapshots/<k>   groups 0,1,...: attribute time; datasets x (N×3), q (N×4 w,x,y,z), v (N×3), omega (N×3)
 //                    (v, omega synchronised to the whole step t^n, world frame), attribute step (int64),
-//                    optional vertices (Σ_bodies n_vertices × 3, world frame, bodies in order; for XDMF);
+//                    optional vertices (Σ_bodies n_vertices × 3, world frame, bodies in order; for XDMF) and
+//                    with them face_velocity (F×3: v of each XDMF cell's body);
 //                    /snapshots also holds times (K) and attribute count (K), written at completion
 //   /shapes          vertices (M×3, body frame), faces (flat index list), face_offsets, shape_of_body (N)
 //                    (faces index the rows of vertices; face_offsets has F+1 entries), plus shape_vertex_offsets
 //                    (S+1), shape_face_offsets (S+1), body_vertex_offsets (N+1: rows of snapshot vertices per
 //                    body), xdmf_topology (XDMF "Mixed" polygon list over snapshot vertices), face_body (body of
-//                    each XDMF cell)
+//                    each XDMF cell), once the first snapshot is written: body_floe (N, int32: the [[floe]]
+//                    index, −1 for a [[body]]; ridging: 0 deformable ice, 1 rigid floe, 2 side floe, 3 pusher
+//                    strip) and face_floe (F, body_floe of each XDMF cell)
 //   root attributes  run_token (uint64, ties the file to its checkpoints), complete (1 once finished)
 //   Series written by the rigid-body runner (io/run_driver): time, step, E_<ledger field> for every EnergyLedger
 //   field, E_stored, E_dissipated, E_balance (= stored + dissipated − work_in).
@@ -29,7 +32,9 @@
 //                    b, h [m] (section), x0 (B×3, initial face centroid, world [m]), floe (index of the [[floe]]
 //                    table, 0 for ridging); attribute count
 //   /snapshots/<k>   of a case with beams also: beam_state (B, uint8: 0 intact, 1 softening, 2 broken) and
-//                    beam_damage (B, float64 damage D ∈ [0, 1])
+//                    beam_damage (B, float64 damage D ∈ [0, 1]), and per body damage_max, damage_mean (N: the
+//                    largest and the mean D of the beams ending at the body, 0 without beams), with vertices
+//                    also face_damage_max, face_damage_mean (F: the same per XDMF cell)
 //   Series of cases with interactions: n_contacts (contact), n_broken and n_softening (beams).
 #pragma once
 

@@ -1,6 +1,7 @@
 // ridgedem/io/result_writer.cpp — HDF5 result file + XDMF (see result_writer.hpp and result_layout.hpp).
 #include "io/result_writer.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -24,6 +25,7 @@ struct ResultWriter::Impl {
   std::size_t n_bodies = 0;
   std::int64_t n_world_vertices = 0, n_world_faces = 0, topology_length = 0;
   std::vector<std::int64_t> body_vertex_offset;  // N+1
+  std::vector<std::int64_t> face_body;           // body of each XDMF cell (world face)
 };
 
 namespace {
@@ -32,7 +34,7 @@ namespace {
 void write_shapes(h5::Id& file, const std::vector<geometry::ConvexPolyhedron>& shapes,
                   const std::vector<std::int32_t>& shape_of_body, std::int64_t& n_world_vertices,
                   std::int64_t& n_world_faces, std::int64_t& topology_length, std::vector<std::int64_t>& body_voff,
-                  bool write) {
+                  std::vector<std::int64_t>& face_body, bool write) {
   std::vector<double> verts;
   std::vector<std::int64_t> faces, face_off{0}, shape_voff{0}, shape_foff{0};
   for (const auto& s : shapes) {
@@ -46,7 +48,8 @@ void write_shapes(h5::Id& file, const std::vector<geometry::ConvexPolyhedron>& s
     shape_voff.push_back(base + s.num_vertices());
     shape_foff.push_back(shape_foff.back() + s.num_faces());
   }
-  std::vector<std::int64_t> topo, face_body;
+  std::vector<std::int64_t> topo;
+  face_body.clear();
   body_voff.assign(1, 0);
   n_world_faces = 0;
   for (std::size_t b = 0; b < shape_of_body.size(); ++b) {
@@ -83,6 +86,15 @@ std::vector<double> flatten(const std::vector<Vec3>& a) {
   return out;
 }
 
+/// A per-body array of `comps` values per body, repeated for every face of the body (XDMF cell data).
+template <class T>
+std::vector<T> per_face(const std::vector<std::int64_t>& face_body, const T* per_body, int comps) {
+  std::vector<T> out(face_body.size() * static_cast<std::size_t>(comps));
+  for (std::size_t f = 0; f < face_body.size(); ++f)
+    for (int c = 0; c < comps; ++c) out[f * comps + c] = per_body[face_body[f] * comps + c];
+  return out;
+}
+
 std::string xml_escape(const std::string& s) {
   std::string o;
   for (char c : s) {
@@ -108,6 +120,62 @@ void write_text_atomically(const std::string& path, const std::string& text) {
   fs::rename(tmp, path);
 }
 
+/// What the XDMF needs to know of one snapshot.
+struct XdmfSnapshot {
+  double time;
+  std::string group;  // "/snapshots/<k>"
+  bool vertices, velocity, damage;
+};
+
+/// One HDF5 DataItem; `dims` is the HDF5 dataset's shape ("N" or "N 3"), number type and precision its type.
+std::string data_item(const std::string& dims, const char* type, int precision, const std::string& h5name,
+                      const std::string& path) {
+  return "<DataItem Dimensions=\"" + dims + "\" NumberType=\"" + type + "\" Precision=\"" +
+         std::to_string(precision) + "\" Format=\"HDF\">" + h5name + ":" + path + "</DataItem>";
+}
+
+std::string attribute(const char* name, const char* kind, const std::string& item) {
+  return std::string("    <Attribute Name=\"") + name + "\" AttributeType=\"" + kind + "\" Center=\"Cell\">\n     " +
+         item + "\n    </Attribute>\n";
+}
+
+/// The XDMF 3 text: a temporal collection of one polygon grid per snapshot (bodies' faces over the snapshot's
+/// world vertices) with the per-particle fields as cell data. Datasets named here are those written by
+/// write_shapes / write_snapshot, with the shapes and types given (int64 topology and ids, int32 floe ids,
+/// float64 values).
+std::string xdmf_text(const std::string& h5file, const std::string& name, std::int64_t n_vertices,
+                      std::int64_t n_faces, std::int64_t topology_length, bool has_floe,
+                      const std::vector<XdmfSnapshot>& snaps) {
+  const std::string h5 = xml_escape(h5file), nf = std::to_string(n_faces);
+  const std::string shapes = layout::kShapes;
+  std::ostringstream x;
+  x << "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
+    << "<Xdmf Version=\"3.0\">\n <Domain>\n"
+    << "  <Grid Name=\"" << xml_escape(name) << "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  for (std::size_t k = 0; k < snaps.size(); ++k) {
+    const XdmfSnapshot& s = snaps[k];
+    if (!s.vertices) continue;  // no geometry to show
+    x << "   <Grid Name=\"snapshot " << k << "\" GridType=\"Uniform\">\n"
+      << "    <Time Value=\"" << scene::format_number(s.time) << "\"/>\n"
+      << "    <Topology TopologyType=\"Mixed\" NumberOfElements=\"" << n_faces << "\">\n     "
+      << data_item(std::to_string(topology_length), "Int", 8, h5, shapes + "/xdmf_topology") << "\n    </Topology>\n"
+      << "    <Geometry GeometryType=\"XYZ\">\n     "
+      << data_item(std::to_string(n_vertices) + " 3", "Float", 8, h5, s.group + "/vertices")
+      << "\n    </Geometry>\n"
+      << attribute("body", "Scalar", data_item(nf, "Int", 8, h5, shapes + "/face_body"));
+    if (has_floe) x << attribute("floe", "Scalar", data_item(nf, "Int", 4, h5, shapes + "/face_floe"));
+    if (s.velocity)
+      x << attribute("velocity", "Vector", data_item(nf + " 3", "Float", 8, h5, s.group + "/face_velocity"));
+    if (s.damage) {
+      x << attribute("damage_max", "Scalar", data_item(nf, "Float", 8, h5, s.group + "/face_damage_max"));
+      x << attribute("damage_mean", "Scalar", data_item(nf, "Float", 8, h5, s.group + "/face_damage_mean"));
+    }
+    x << "   </Grid>\n";
+  }
+  x << "  </Grid>\n </Domain>\n</Xdmf>\n";
+  return x.str();
+}
+
 }  // namespace
 
 ResultWriter::ResultWriter(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -128,7 +196,7 @@ ResultWriter::ResultWriter(const std::string& final_path, const std::vector<geom
   h5::write_attr(m.file, "run_token", m.token);
   h5::write_attr(m.file, "complete", std::int64_t{0});
   write_shapes(m.file, shapes, shape_of_body, m.n_world_vertices, m.n_world_faces, m.topology_length,
-               m.body_vertex_offset, true);
+               m.body_vertex_offset, m.face_body, true);
   h5::create_group(m.file, layout::kSnapshots);
 }
 
@@ -154,7 +222,7 @@ std::unique_ptr<ResultWriter> ResultWriter::reopen(const std::string& final_path
   if (!h5::has_attr(m->file, "run_token") || h5::read_attr_uint(m->file, "run_token") != run_token)
     throw Error("cannot resume: " + m->part_path + " belongs to another run than the checkpoint");
   write_shapes(m->file, shapes, shape_of_body, m->n_world_vertices, m->n_world_faces, m->topology_length,
-               m->body_vertex_offset, false);
+               m->body_vertex_offset, m->face_body, false);
   const std::size_t keep = m->snapshot_times.size();
   for (const std::string& name : h5::list(m->file, layout::kSnapshots)) {
     std::size_t k = 0;
@@ -194,8 +262,10 @@ void ResultWriter::write_snapshot(const SnapshotView& s) {
     q[4 * i] = qi.w(); q[4 * i + 1] = qi.x(); q[4 * i + 2] = qi.y(); q[4 * i + 3] = qi.z();
   }
   h5::write_dataset(g, "q", q.data(), {n, 4});
-  h5::write_dataset(g, "v", flatten(*s.v).data(), {n, 3});
+  const std::vector<double> v = flatten(*s.v);
+  h5::write_dataset(g, "v", v.data(), {n, 3});
   h5::write_dataset(g, "omega", flatten(*s.omega).data(), {n, 3});
+  const hsize_t nf = static_cast<hsize_t>(m.n_world_faces);
   if (m.write_vertices && s.world) {
     std::vector<double> verts;
     verts.reserve(3 * static_cast<std::size_t>(m.n_world_vertices));
@@ -203,11 +273,29 @@ void ResultWriter::write_snapshot(const SnapshotView& s) {
       for (int i = 0; i < p.num_vertices(); ++i)
         for (int c = 0; c < 3; ++c) verts.push_back(p.vertex(i)[c]);
     h5::write_dataset(g, "vertices", verts.data(), {static_cast<hsize_t>(verts.size() / 3), 3});
+    h5::write_dataset(g, "face_velocity", per_face(m.face_body, v.data(), 3).data(), {nf, 3});
+  }
+  if (s.body_floe && !h5::exists(m.file, std::string(layout::kShapes) + "/body_floe")) {
+    if (s.body_floe->size() != n) throw Error("snapshot body_floe has " + std::to_string(s.body_floe->size()) +
+                                              " entries for " + std::to_string(n) + " bodies");
+    h5::Id sg = h5::open_group(m.file, layout::kShapes);
+    h5::write_dataset(sg, "body_floe", *s.body_floe);
+    h5::write_dataset(sg, "face_floe", per_face(m.face_body, s.body_floe->data(), 1));
   }
   if (s.beam_state) {
     h5::write_dataset(g, "beam_state", s.beam_state->data(), {static_cast<hsize_t>(s.beam_state->size())});
     if (s.beam_damage)
       h5::write_dataset(g, "beam_damage", s.beam_damage->data(), {static_cast<hsize_t>(s.beam_damage->size())});
+  }
+  if (s.beam_damage && s.beam_i && s.beam_j) {
+    std::vector<double> dmax, dmean;
+    particle_damage(*s.beam_i, *s.beam_j, *s.beam_damage, n, dmax, dmean);
+    h5::write_dataset(g, "damage_max", dmax);
+    h5::write_dataset(g, "damage_mean", dmean);
+    if (m.write_vertices && s.world) {
+      h5::write_dataset(g, "face_damage_max", per_face(m.face_body, dmax.data(), 1));
+      h5::write_dataset(g, "face_damage_mean", per_face(m.face_body, dmean.data(), 1));
+    }
   }
   m.snapshot_times.push_back(s.time);
 }
@@ -290,34 +378,46 @@ void ResultWriter::finish(const RunMeta& meta, double wall_time_s, std::int64_t 
     h5::write_dataset(g, "times", m.snapshot_times);
   }
   h5::write_attr(m.file, "complete", std::int64_t{1});
+  // What each snapshot holds decides the XDMF's attributes (a resumed file holds what its runs wrote).
+  std::vector<XdmfSnapshot> xs;
+  if (m.write_xdmf)
+    for (std::size_t k = 0; k < m.snapshot_times.size(); ++k) {
+      const std::string snap = std::string(layout::kSnapshots) + "/" + std::to_string(k);
+      xs.push_back({m.snapshot_times[k], snap, h5::exists(m.file, snap + "/vertices"),
+                    h5::exists(m.file, snap + "/face_velocity"), h5::exists(m.file, snap + "/face_damage_max")});
+    }
+  const bool has_floe = h5::exists(m.file, std::string(layout::kShapes) + "/face_floe");
   if (H5Fflush(m.file, H5F_SCOPE_GLOBAL) < 0) throw Error("HDF5: cannot flush " + m.part_path);
   m.file.reset();
   fs::rename(m.part_path, m.final_path);
 
   if (!m.write_xdmf) return;
-  const std::string h5name = xml_escape(fs::path(m.final_path).filename().string());
-  std::ostringstream x;
-  x << "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
-    << "<Xdmf Version=\"3.0\">\n <Domain>\n"
-    << "  <Grid Name=\"" << xml_escape(meta.case_name.empty() ? "bodies" : meta.case_name)
-    << "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-  for (std::size_t k = 0; k < m.snapshot_times.size(); ++k) {
-    const std::string snap = h5name + ":" + layout::kSnapshots + "/" + std::to_string(k);
-    x << "   <Grid Name=\"snapshot " << k << "\" GridType=\"Uniform\">\n"
-      << "    <Time Value=\"" << scene::format_number(m.snapshot_times[k]) << "\"/>\n"
-      << "    <Topology TopologyType=\"Mixed\" NumberOfElements=\"" << m.n_world_faces << "\">\n"
-      << "     <DataItem Dimensions=\"" << m.topology_length
-      << "\" NumberType=\"Int\" Precision=\"8\" Format=\"HDF\">" << h5name << ":" << layout::kShapes
-      << "/xdmf_topology</DataItem>\n    </Topology>\n"
-      << "    <Geometry GeometryType=\"XYZ\">\n     <DataItem Dimensions=\"" << m.n_world_vertices
-      << " 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << snap << "/vertices</DataItem>\n"
-      << "    </Geometry>\n"
-      << "    <Attribute Name=\"body\" AttributeType=\"Scalar\" Center=\"Cell\">\n     <DataItem Dimensions=\""
-      << m.n_world_faces << "\" NumberType=\"Int\" Precision=\"8\" Format=\"HDF\">" << h5name << ":"
-      << layout::kShapes << "/face_body</DataItem>\n    </Attribute>\n   </Grid>\n";
-  }
-  x << "  </Grid>\n </Domain>\n</Xdmf>\n";
-  write_text_atomically(xdmf_path(m.final_path), x.str());
+  write_text_atomically(xdmf_path(m.final_path),
+                        xdmf_text(fs::path(m.final_path).filename().string(),
+                                  meta.case_name.empty() ? "bodies" : meta.case_name, m.n_world_vertices,
+                                  m.n_world_faces, m.topology_length, has_floe, xs));
+}
+
+void particle_damage(const std::vector<std::int32_t>& beam_i, const std::vector<std::int32_t>& beam_j,
+                     const std::vector<double>& damage, std::size_t n_bodies, std::vector<double>& max_out,
+                     std::vector<double>& mean_out) {
+  if (beam_i.size() != damage.size() || beam_j.size() != damage.size())
+    throw Error("particle damage: " + std::to_string(beam_i.size()) + "/" + std::to_string(beam_j.size()) +
+                " beam ends for " + std::to_string(damage.size()) + " beam damages");
+  max_out.assign(n_bodies, 0.0);
+  mean_out.assign(n_bodies, 0.0);
+  std::vector<int> count(n_bodies, 0);
+  for (std::size_t b = 0; b < damage.size(); ++b)
+    for (const std::int32_t p : {beam_i[b], beam_j[b]}) {
+      if (p < 0 || static_cast<std::size_t>(p) >= n_bodies)
+        throw Error("particle damage: beam " + std::to_string(b) + " ends at body " + std::to_string(p) + " of " +
+                    std::to_string(n_bodies));
+      max_out[p] = std::max(max_out[p], damage[b]);
+      mean_out[p] += damage[b];
+      ++count[p];
+    }
+  for (std::size_t p = 0; p < n_bodies; ++p)
+    if (count[p] > 0) mean_out[p] /= count[p];
 }
 
 std::string hdf5_library_version() { return h5::library_version(); }

@@ -9,7 +9,14 @@
 // Series are kept in memory (a few doubles per row) and written at finish(); the checkpoint stores them.
 // Snapshots are written as they come (they can be large) and flushed at every checkpoint.
 // The XDMF file shows every body as polygon faces (Topology "Mixed", one polygon cell per face) over the
-// world vertex positions stored in each snapshot, as a temporal collection; ParaView's XDMF readers open it.
+// world vertex positions stored in each snapshot, as a temporal collection, with the per-particle fields users
+// colour by spread over the particle's faces (cell data): body, floe, velocity, damage_max, damage_mean. Every
+// DataItem's Dimensions is the shape of the HDF5 dataset it names (verification/io/test_xdmf.cpp checks it) and
+// the HDF5 file is named relative to the XDMF, so the pair can be moved together. ParaView 5.11 opens it with
+// all three readers (XDMFReader, Xdmf3ReaderS, Xdmf3ReaderT; scripts/paraview-check) when the .xdmf is named with
+// a folder (as its file dialog does): its Xdmf3 readers take the folder of a bare "NAME.xdmf" to be "NAME.xdmf"
+// itself, fail to open "NAME.xdmfNAME.h5" and abort with "Number of dimensions in light data description in Xdmf
+// does not match number of dimensions in hdf5 file" (in pvpython give "./NAME.xdmf" or an absolute path).
 #pragma once
 #include <cstdint>
 #include <memory>
@@ -62,7 +69,20 @@ struct SnapshotView {
   const std::vector<geometry::ConvexPolyhedron>* world = nullptr;  ///< posed shapes (for vertices), optional
   const std::vector<std::uint8_t>* beam_state = nullptr;  ///< per beam: 0 intact, 1 softening, 2 broken; optional
   const std::vector<double>* beam_damage = nullptr;       ///< per beam: damage D ∈ [0, 1]; optional
+  /// per beam: its two bodies (with beam_damage: the per-particle damage_max / damage_mean); optional
+  const std::vector<std::int32_t>* beam_i = nullptr;
+  const std::vector<std::int32_t>* beam_j = nullptr;
+  /// per body: the floe it belongs to (a [[floe]] table's index, −1 for a [[body]]; a ridging scene's group:
+  /// 0 deformable ice, 1 rigid floe, 2 side floe, 3 pusher strip). Constant over a run: written once, to
+  /// /shapes/body_floe and (per XDMF cell) /shapes/face_floe; optional
+  const std::vector<std::int32_t>* body_floe = nullptr;
 };
+
+/// Per body the largest and the mean damage D of the beams that end at it (0 for a body without beams).
+/// beam_i, beam_j, damage: one entry per beam; n_bodies: the number of bodies.
+void particle_damage(const std::vector<std::int32_t>& beam_i, const std::vector<std::int32_t>& beam_j,
+                     const std::vector<double>& damage, std::size_t n_bodies, std::vector<double>& max_out,
+                     std::vector<double>& mean_out);
 
 class ResultWriter {
  public:

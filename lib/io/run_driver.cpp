@@ -293,7 +293,8 @@ RunReport run_case(const RunOptions& opt) {
       ++next_profile;
     }
   };
-  auto take_snapshot = [&]() {
+  auto take_snapshot = [&, beam_i = std::vector<std::int32_t>(), beam_j = std::vector<std::int32_t>(),
+                        body_floe = std::vector<std::int32_t>()]() mutable {
     const ParticleState& s = sim.system().state;
     v_sync.resize(s.size());
     w_sync.resize(s.size());
@@ -302,15 +303,33 @@ RunReport run_case(const RunOptions& opt) {
       w_sync[i] = sim.angular_velocity(i);
     }
     SnapshotView view{sim.time(), sim.step_index(), &s.x, &s.q, &v_sync, &w_sync, &sim.system().shapes->world};
+    if (body_floe.empty()) {  // SnapshotView::body_floe: [[floe]] index (-1: a [[body]]) or the ridging group
+      body_floe.assign(s.size(), -1);
+      for (std::size_t f = 0; f < built.floes.size(); ++f)
+        for (std::int32_t p : built.floes[f].particles) body_floe[p] = static_cast<std::int32_t>(f);
+      if (rs) {
+        for (std::int32_t p : rs->floe) body_floe[p] = 0;
+        body_floe[rs->rigid] = 1;
+        for (std::int32_t p : rs->side) body_floe[p] = 2;
+        for (std::int32_t p : rs->pusher) body_floe[p] = 3;
+      }
+    }
+    view.body_floe = &body_floe;
     if (ix.beams) {
       beam_state.resize(ix.beams->size());
       beam_damage.resize(ix.beams->size());
+      beam_i.resize(ix.beams->size());
+      beam_j.resize(ix.beams->size());
       for (std::size_t b = 0; b < ix.beams->size(); ++b) {
         beam_state[b] = static_cast<std::uint8_t>(ix.beams->state(b));
         beam_damage[b] = ix.beams->beam(b).D;
+        beam_i[b] = ix.beams->beam(b).i;
+        beam_j[b] = ix.beams->beam(b).j;
       }
       view.beam_state = &beam_state;
       view.beam_damage = &beam_damage;
+      view.beam_i = &beam_i;
+      view.beam_j = &beam_j;
     }
     writer->write_snapshot(view);
   };
