@@ -20,46 +20,22 @@ void check_snapshot(const ProfileSnapshot& s) {
 }
 }  // namespace
 
-std::vector<double> keel_depth(const std::vector<double>& bottom, double rigid_thickness) {
-  std::vector<double> d(bottom.size());
-  for (std::size_t i = 0; i < bottom.size(); ++i)
-    d[i] = (std::isfinite(bottom[i]) ? -bottom[i] : 0.0) - rigid_thickness;
-  return d;
-}
-
-LineGeometry line_geometry(const std::vector<double>& x, const std::vector<double>& d, double threshold) {
-  LineGeometry g;
-  std::size_t k = 0;
-  for (std::size_t i = 1; i < d.size(); ++i)
-    if (d[i] > d[k]) k = i;
-  g.D = d[k];
-  g.x_deepest = x[k];
-  if (!(d[k] > threshold)) {
-    g.x_left = g.x_right = x[k];
-    return g;
-  }
-  std::size_t a = k, b = k;
-  while (a > 0 && d[a - 1] > threshold) --a;
-  while (b + 1 < d.size() && d[b + 1] > threshold) ++b;
-  g.x_left = a == 0 ? x[0] : x[a - 1] + (threshold - d[a - 1]) / (d[a] - d[a - 1]) * (x[a] - x[a - 1]);
-  g.x_right = b + 1 == d.size() ? x[b] : x[b] + (d[b] - threshold) / (d[b] - d[b + 1]) * (x[b + 1] - x[b]);
-  g.W = g.x_right - g.x_left;
-  return g;
-}
-
 KeelSize keel_size(const std::vector<const ProfileSnapshot*>& snaps, const ProfileOptions& opt) {
   if (!(opt.h > 0)) throw InputError("h", std::to_string(opt.h), "ice thickness must be positive to normalise D and W");
   std::vector<double> D, W, dl;
+  KeelSize k;
+  k.D_max = -INFINITY;
   for (const auto* s : snaps) {
     check_snapshot(*s);
     dl.push_back(s->delta);
-    for (const auto& b : s->bottom) {
-      const auto g = line_geometry(s->x, keel_depth(b, opt.rigid_thickness), opt.depth_factor * opt.h);
-      D.push_back(g.D);
-      W.push_back(g.W);
+    const scene::KeelGeometry g =
+        scene::keel_geometry(s->x, s->bottom, opt.water_level, opt.rigid_thickness, opt.h, opt.depth_factor);
+    for (const auto& l : g.lines) {
+      D.push_back(l.D);
+      W.push_back(l.W);
     }
+    k.D_max = std::max(k.D_max, g.D_max);
   }
-  KeelSize k;
   k.delta = mean_of(dl);
   k.D = mean_of(D);
   k.D_std = std_of(D);
@@ -96,7 +72,7 @@ MeanProfile mean_profile(const std::vector<const ProfileSnapshot*>& snaps, const
   for (const auto* s : snaps)
     for (std::size_t l = 0; l < s->bottom.size(); ++l) {
       Line ln;
-      ln.d = keel_depth(s->bottom[l], opt.rigid_thickness);
+      ln.d = keel_depth(s->bottom[l], opt.rigid_thickness, opt.water_level);
       const auto g = line_geometry(s->x, ln.d, opt.depth_factor * opt.h);
       for (double xv : s->x) ln.xc.push_back(xv - g.x_deepest);
       ln.top = l < s->top.size() ? s->top[l] : std::vector<double>(s->x.size(), std::nan(""));

@@ -4,18 +4,16 @@
 // D = deepest keel point (rigid-floe thickness subtracted); W = extent of the rubble deeper than 2h;
 // D* = D/h, W* = W/h; mean profiles are averaged over the profile lines and the repeats after centring each on
 // its deepest keel point, with the standard deviation shown as a band.
-// Definitions used here (the paper gives them in words only):
-//   keel depth  d(x) = −bottom(x) − t_r   [m] (depth below still water, z = 0, minus the rigid-floe thickness t_r;
-//                                           bins without ice count as d = −t_r)
-//   D = max_x d(x); x_D = the first bin where it is attained
-//   W = length of the connected stretch around x_D where d(x) > 2h, its ends found by linear interpolation
-//       between bin centres (exact for a piecewise-linear keel whose kinks are not inside the crossing bins);
-//       a stretch that reaches the end of the profile ends at the last bin centre.
-// Line values are averaged over the lines of one snapshot and over repeats (sample std over lines × repeats).
+// D and W are defined once, in scene/keel_geometry.hpp (the probe that records them during a run uses the same
+// functions): per line the deepest keel point d = z_w − bottom − t_r and the interpolated connected width deeper
+// than 2h around it; D and W of a snapshot are the means over its lines. Here line values are averaged over the
+// lines of the snapshots grouped (repeats; the same as the mean of the snapshots' D when each has the same number
+// of lines), with the sample std over lines × repeats.
 #pragma once
 #include <vector>
 
 #include "analysis/records.hpp"
+#include "scene/keel_geometry.hpp"
 
 namespace ridgedem::analysis {
 
@@ -23,24 +21,27 @@ struct ProfileOptions {
   double h = 0;                ///< deformable ice thickness [m] (> 0)
   double rigid_thickness = 0;  ///< t_r subtracted from the whole profile [m]
   double depth_factor = 2.0;   ///< W counts rubble deeper than depth_factor · h [-] (paper: 2)
+  double water_level = 0;      ///< still-water level z_w the depth is measured from [m] (every shipped case: 0)
 };
 
-struct LineGeometry {
-  double D = 0;         ///< keel depth [m]
-  double x_deepest = 0; ///< x of the deepest point [m]
-  double W = 0;         ///< width of the rubble deeper than depth_factor·h [m]
-  double x_left = 0, x_right = 0;  ///< ends of that stretch [m]
-};
+/// D and W of one line (scene/keel_geometry.hpp).
+using LineGeometry = scene::KeelLine;
 
-/// d(x) = −bottom − t_r per bin [m] (NaN bottom → −t_r).
-std::vector<double> keel_depth(const std::vector<double>& bottom, double rigid_thickness);
-/// D and W of one line from its x bins and keel depth d (both nb).
-LineGeometry line_geometry(const std::vector<double>& x, const std::vector<double>& depth, double threshold);
+/// d(x) = z_w − bottom − t_r per bin [m] (NaN bottom → −t_r); scene::keel_depth.
+inline std::vector<double> keel_depth(const std::vector<double>& bottom, double rigid_thickness,
+                                      double water_level = 0.0) {
+  return scene::keel_depth(bottom, water_level, rigid_thickness);
+}
+/// D and W of one line from its x bins and keel depth d (both nb); scene::keel_line.
+inline LineGeometry line_geometry(const std::vector<double>& x, const std::vector<double>& depth, double threshold) {
+  return scene::keel_line(x, depth, threshold);
+}
 
 struct KeelSize {
   double delta = 0;         ///< [m] (mean over the snapshots grouped)
-  double D = 0, D_std = 0;  ///< [m]
+  double D = 0, D_std = 0;  ///< mean over lines × repeats of the line's D, and its std [m]
   double W = 0, W_std = 0;  ///< [m]
+  double D_max = 0;         ///< the deepest line's D over the snapshots grouped [m]
   double D_star = 0, D_star_std = 0, W_star = 0, W_star_std = 0;  ///< normalised by h [-]
   int lines = 0;            ///< lines × repeats averaged
 };

@@ -310,7 +310,8 @@ void analyse_set(const std::vector<RunRecord>& runs, const Options& o, const fs:
            "," + std::to_string(mp.count[i]) + "\n";
     write_text(out / "mean_profile.csv", s);
     const auto ev = keel_evolution(runs, po);
-    std::string k = note + "# D = deepest keel point - rigid thickness; W = extent of rubble deeper than 2h; h = " +
+    std::string k = note + "# per line D = deepest keel point - rigid thickness, W = connected width of rubble deeper than 2h around" +
+                    " it (scene/keel_geometry.hpp); D, W = mean over lines x repeats; h = " +
                     g(po.h) + " m\ndelta [m],D [m],D_std [m],W [m],W_std [m],D_star [-],D_star_std [-],W_star [-]," +
                     "W_star_std [-],lines\n";
     for (const auto& e : ev)
@@ -319,7 +320,8 @@ void analyse_set(const std::vector<RunRecord>& runs, const Options& o, const fs:
     write_text(out / "keel.csv", k);
     if (!ev.empty())
       summary.add("keel_final", Json().q("delta", ev.back().delta, "m").q("D", ev.back().D, "m")
-                                    .q("W", ev.back().W, "m").q("D_star", ev.back().D_star, "1")
+                                    .q("W", ev.back().W, "m").q("D_max", ev.back().D_max, "m")
+                                    .q("D_star", ev.back().D_star, "1")
                                     .q("W_star", ev.back().W_star, "1").str(2));
   }
 

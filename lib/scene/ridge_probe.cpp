@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "scene/keel_geometry.hpp"
+
 namespace ridgedem::scene {
 
 RidgeProbe::RidgeProbe(const RidgingScene& scene, double bin, double band) : scene_(scene) {
@@ -61,27 +63,12 @@ RidgeProfile RidgeProbe::profile(const ParticleState& s, const geometry::PosedSh
       }
     }
   }
-  // Keel depth with the rigid floe's thickness removed from the entire profile, as the paper does (§3.1: "the
-  // thickness of the rigid floe is subtracted from the entire profile"; D is the deepest keel point with it
-  // subtracted). The stored bottom stays the raw lowest ice point (the analysis subtracts t_r itself).
-  double first = std::numeric_limits<double>::infinity(), last = -first;
-  double dmax = -std::numeric_limits<double>::infinity();
-  const double tr = p.rigid_thickness;
-  for (int b = 0; b < nbins_; ++b) {
-    const double xc = r.x[b];
-    for (int l = 0; l < 3; ++l) {
-      const double u = r.bottom[l][b];
-      if (std::isnan(u)) continue;
-      const double depth = p.water_level - u - tr;
-      dmax = std::max(dmax, depth);
-      if (depth > 2.0 * p.h) {
-        first = std::min(first, xc - 0.5 * bin_);
-        last = std::max(last, xc + 0.5 * bin_);
-      }
-    }
-  }
-  r.D = std::isfinite(dmax) ? dmax : 0.0;
-  r.W = last > first ? last - first : 0.0;
+  // D and W by the one definition (scene/keel_geometry.hpp); the stored bottom stays the raw lowest ice point.
+  const std::vector<std::vector<double>> bottoms(r.bottom.begin(), r.bottom.end());
+  const KeelGeometry g = keel_geometry(r.x, bottoms, p.water_level, p.rigid_thickness, p.h);
+  r.D = g.D;
+  r.W = g.W;
+  r.D_max = g.D_max;
   return r;
 }
 

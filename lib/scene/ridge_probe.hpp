@@ -11,8 +11,9 @@
 //     not wrapped, so rubble that drifted across the seam is still seen by the lines);
 //   * the rigid floe's thickness is removed from the entire profile as in the paper (§3.1): keel depth
 //     d(x) = z_w − bottom(x) − t_r (so level ice in front of the ridge has a negative d);
-//   * D = max over bins and lines of d(x); W = extent in x of the bins with d(x) > 2 h (rubble deeper than 2h),
-//     from the first to the last such bin of any line. [I: the paper defines D and W in words only.]
+//   * D, W (and D_max) from these lines by the one definition of scene/keel_geometry.hpp, which the analysis
+//     (analysis/ridge_profile) uses too: D = mean over the lines of the deepest keel point, W = mean over the
+//     lines of the connected width of rubble deeper than 2 h around it; D_max = the deepest line's D.
 #pragma once
 #include <array>
 #include <vector>
@@ -29,8 +30,9 @@ struct RidgeProfile {
   std::array<double, 3> line_y{};             ///< [m]
   std::array<std::vector<double>, 3> top;     ///< highest ice top per bin [m] (NaN = no ice)
   std::array<std::vector<double>, 3> bottom;  ///< lowest ice bottom per bin (raw z) [m] (NaN = none)
-  double D = 0.0;                             ///< keel depth, rigid thickness removed (negative before a keel forms) [m]
-  double W = 0.0;                             ///< keel width (depth > 2 h) [m]
+  double D = 0.0;      ///< keel depth, mean over lines, rigid thickness removed (negative before a keel forms) [m]
+  double W = 0.0;      ///< keel width (depth > 2 h), mean over lines [m]
+  double D_max = 0.0;  ///< keel depth of the deepest line [m]
 };
 
 class RidgeProbe {
