@@ -142,129 +142,148 @@ int find_root(std::vector<int>& parent, int i) {
   return i;
 }
 
-ImportedBody build_body(const RawObject& obj, const std::vector<Vec3>& verts, const std::vector<int>& vert_line,
-                        const ObjImportOptions& opt, const std::string& source) {
-  const std::string label = source + ": object '" + obj.name + "' (line " + std::to_string(obj.line) + ")";
-  auto fail = [&](const std::string& defect) { throw GeometryError(label + ": " + defect); };
-
-  ImportedBody body;
-  body.name = obj.name;
-  body.line = obj.line;
-  body.input_faces = static_cast<int>(obj.faces.size());
-  if (obj.faces.empty()) fail("has no faces");
-
-  // Local vertex numbering in order of first use.
-  std::map<long, int> local;
-  std::vector<long> global;
-  for (const RawFace& f : obj.faces)
-    for (long g : f.index)
-      if (local.emplace(g, static_cast<int>(global.size())).second) global.push_back(g);
-  const int nv = static_cast<int>(global.size());
-  body.input_vertices = nv;
-  std::vector<Vec3> x(nv);
+// What the steps of build_body share: the object's label (for messages), its vertices in local numbering
+// (order of first use), their box and size D, and after merging the merged vertices and the face loops.
+struct BodyInput {
+  std::string label;
+  const std::vector<int>* vert_line = nullptr;  // OBJ line of each global vertex
+  std::map<long, int> local;                    // global vertex index -> local
+  std::vector<long> global;                     // local -> global
+  std::vector<Vec3> x;                          // local vertices
   Aabb box;
-  for (int i = 0; i < nv; ++i) box.expand(x[i] = verts[global[i]]);
-  const double D = (box.hi - box.lo).norm();
-  if (!(D > 0.0)) fail("zero volume (all vertices coincide)");
-
-  // 1. Merge near-duplicate vertices (union–find over all pairs; bodies have tens of vertices).
-  std::vector<int> parent(nv);
-  std::iota(parent.begin(), parent.end(), 0);
-  const double merge2 = std::pow(opt.merge_rel * D, 2);
-  for (int i = 0; i < nv; ++i)
-    for (int j = i + 1; j < nv; ++j)
-      if ((x[i] - x[j]).squaredNorm() <= merge2) parent[find_root(parent, j)] = find_root(parent, i);
-  std::vector<int> rep(nv, -1), count;
-  std::vector<Vec3> xm;
-  std::vector<int> first_of;  // a representative input vertex (for messages)
-  for (int i = 0; i < nv; ++i) {
-    const int r = find_root(parent, i);
-    if (rep[r] < 0) {
-      rep[r] = static_cast<int>(xm.size());
-      xm.push_back(Vec3::Zero());
-      count.push_back(0);
-      first_of.push_back(i);
-    }
-    xm[rep[r]] += x[i];
-    ++count[rep[r]];
-  }
-  for (std::size_t k = 0; k < xm.size(); ++k) xm[k] /= count[k];
-  std::vector<int> merged_of(nv);
-  for (int i = 0; i < nv; ++i) merged_of[i] = rep[find_root(parent, i)];
-  body.merged_vertices = nv - static_cast<int>(xm.size());
-  auto vname = [&](int m) {
-    const long g = global[first_of[m]];
-    return "vertex " + std::to_string(g + 1) + " (line " + std::to_string(vert_line[g]) + ")";
-  };
-
+  double D = 0.0;                               // box diagonal [m]
+  std::vector<Vec3> xm;                         // merged vertices
+  std::vector<int> first_of;                    // a representative input vertex per merged one (for messages)
+  std::vector<int> merged_of;                   // local vertex -> merged
   std::vector<std::vector<int>> faces, faces_orig;  // merged and original (pre-merge) local vertex loops
   std::vector<int> face_line;
   int degenerate = 0;
+
+  [[noreturn]] void fail(const std::string& defect) const { throw GeometryError(label + ": " + defect); }
+  std::string vname(int m) const {
+    const long g = global[first_of[m]];
+    return "vertex " + std::to_string(g + 1) + " (line " + std::to_string((*vert_line)[g]) + ")";
+  }
+};
+
+// The object's vertices in local numbering and its size.
+void gather_vertices(const RawObject& obj, const std::vector<Vec3>& verts, BodyInput& B, ImportedBody& body) {
+  for (const RawFace& f : obj.faces)
+    for (long g : f.index)
+      if (B.local.emplace(g, static_cast<int>(B.global.size())).second) B.global.push_back(g);
+  const int nv = static_cast<int>(B.global.size());
+  body.input_vertices = nv;
+  B.x.resize(nv);
+  for (int i = 0; i < nv; ++i) B.box.expand(B.x[i] = verts[B.global[i]]);
+  B.D = (B.box.hi - B.box.lo).norm();
+  if (!(B.D > 0.0)) B.fail("zero volume (all vertices coincide)");
+}
+
+// 1. Merge near-duplicate vertices and rewrite the faces over the merged ones (degenerate faces dropped).
+void merge_vertices(const RawObject& obj, const ObjImportOptions& opt, BodyInput& B, ImportedBody& body) {
+  const int nv = static_cast<int>(B.global.size());
+  // Union–find over all pairs (bodies have tens of vertices).
+  std::vector<int> parent(nv);
+  std::iota(parent.begin(), parent.end(), 0);
+  const double merge2 = std::pow(opt.merge_rel * B.D, 2);
+  for (int i = 0; i < nv; ++i)
+    for (int j = i + 1; j < nv; ++j)
+      if ((B.x[i] - B.x[j]).squaredNorm() <= merge2) parent[find_root(parent, j)] = find_root(parent, i);
+  std::vector<int> rep(nv, -1), count;
+  for (int i = 0; i < nv; ++i) {
+    const int r = find_root(parent, i);
+    if (rep[r] < 0) {
+      rep[r] = static_cast<int>(B.xm.size());
+      B.xm.push_back(Vec3::Zero());
+      count.push_back(0);
+      B.first_of.push_back(i);
+    }
+    B.xm[rep[r]] += B.x[i];
+    ++count[rep[r]];
+  }
+  for (std::size_t k = 0; k < B.xm.size(); ++k) B.xm[k] /= count[k];
+  B.merged_of.assign(nv, 0);
+  for (int i = 0; i < nv; ++i) B.merged_of[i] = rep[find_root(parent, i)];
+  body.merged_vertices = nv - static_cast<int>(B.xm.size());
   for (const RawFace& f : obj.faces) {
     std::vector<int> loop, orig;
-    for (long g : f.index) orig.push_back(local.at(g));
+    for (long g : f.index) orig.push_back(B.local.at(g));
     for (long g : f.index) {
-      const int m = merged_of[local.at(g)];
+      const int m = B.merged_of[B.local.at(g)];
       if (loop.empty() || loop.back() != m) loop.push_back(m);
     }
     while (loop.size() > 1 && loop.front() == loop.back()) loop.pop_back();
     if (loop.size() < 3) {
-      ++degenerate;
+      ++B.degenerate;
       continue;
     }
-    faces.push_back(std::move(loop));
-    faces_orig.push_back(std::move(orig));
-    face_line.push_back(f.line);
+    B.faces.push_back(std::move(loop));
+    B.faces_orig.push_back(std::move(orig));
+    B.face_line.push_back(f.line);
   }
-  if (faces.size() < 4) fail("fewer than 4 non-degenerate faces (zero volume)");
+  if (B.faces.size() < 4) B.fail("fewer than 4 non-degenerate faces (zero volume)");
+}
 
-  // 2. Closed and consistently wound: every directed edge is matched by its reverse.
+// 2. The surface is closed, consistently wound and nowhere folded beyond the tolerance.
+void check_surface(const ObjImportOptions& opt, const BodyInput& B) {
+  // Closed and consistently wound: every directed edge is matched by its reverse.
   std::map<std::pair<int, int>, std::vector<int>> edge_faces;
-  for (std::size_t f = 0; f < faces.size(); ++f)
-    for (std::size_t k = 0; k < faces[f].size(); ++k)
-      edge_faces[{faces[f][k], faces[f][(k + 1) % faces[f].size()]}].push_back(static_cast<int>(f));
+  for (std::size_t f = 0; f < B.faces.size(); ++f)
+    for (std::size_t k = 0; k < B.faces[f].size(); ++k)
+      edge_faces[{B.faces[f][k], B.faces[f][(k + 1) % B.faces[f].size()]}].push_back(static_cast<int>(f));
   for (const auto& [e, fs] : edge_faces) {
     const auto it = edge_faces.find({e.second, e.first});
     const std::size_t rev = it == edge_faces.end() ? 0 : it->second.size();
     if (rev == fs.size()) continue;
-    const std::string edge = "edge " + vname(e.first) + " – " + vname(e.second);
+    const std::string edge = "edge " + B.vname(e.first) + " – " + B.vname(e.second);
     if (rev == 0 && fs.size() == 1)
-      fail("open surface: " + edge + " belongs only to the face on line " + std::to_string(face_line[fs[0]]));
+      B.fail("open surface: " + edge + " belongs only to the face on line " + std::to_string(B.face_line[fs[0]]));
     if (rev == 0)
-      fail("inconsistent winding: " + edge + " is traversed in the same direction by the faces on lines " +
-           std::to_string(face_line[fs[0]]) + " and " + std::to_string(face_line[fs[1]]));
-    fail("non-manifold surface: " + edge + " is used by " + std::to_string(fs.size() + rev) + " face sides");
+      B.fail("inconsistent winding: " + edge + " is traversed in the same direction by the faces on lines " +
+           std::to_string(B.face_line[fs[0]]) + " and " + std::to_string(B.face_line[fs[1]]));
+    B.fail("non-manifold surface: " + edge + " is used by " + std::to_string(fs.size() + rev) + " face sides");
   }
 
   // A face folded beyond the tolerance is a local non-convexity (or an ambiguous shape): refuse it.
-  for (std::size_t f = 0; f < faces.size(); ++f) {
+  for (std::size_t f = 0; f < B.faces.size(); ++f) {
     Vec3 a = Vec3::Zero(), c = Vec3::Zero();
-    for (std::size_t k = 0; k < faces[f].size(); ++k) {
-      a += xm[faces[f][k]].cross(xm[faces[f][(k + 1) % faces[f].size()]]);
-      c += xm[faces[f][k]];
+    for (std::size_t k = 0; k < B.faces[f].size(); ++k) {
+      a += B.xm[B.faces[f][k]].cross(B.xm[B.faces[f][(k + 1) % B.faces[f].size()]]);
+      c += B.xm[B.faces[f][k]];
     }
     if (!(a.norm() > 0.0)) continue;  // zero-area sliver: contributes nothing, dropped by the rebuild
-    c /= static_cast<double>(faces[f].size());
+    c /= static_cast<double>(B.faces[f].size());
     const Vec3 n = a.normalized();
-    for (int m : faces[f]) {
-      const double off = std::abs(n.dot(xm[m] - c));
-      if (off > opt.convex_rel * D)
-        fail("non-convex: the face on line " + std::to_string(face_line[f]) + " is folded (" + vname(m) + " lies " +
-             fmt(off / D) + " body sizes off its plane, tolerance " + fmt(opt.convex_rel) + ")");
+    for (int m : B.faces[f]) {
+      const double off = std::abs(n.dot(B.xm[m] - c));
+      if (off > opt.convex_rel * B.D)
+        B.fail("non-convex: the face on line " + std::to_string(B.face_line[f]) + " is folded (" + B.vname(m) + " lies " +
+             fmt(off / B.D) + " body sizes off its plane, tolerance " + fmt(opt.convex_rel) + ")");
     }
   }
 
-  // 3. Convex hull (exact predicates) and the deviation of the surface from it.
-  const auto hull = cgal::convex_hull_triangles(xm);
-  if (hull.empty()) fail("zero volume (all vertices are coplanar)");
+}
+
+// The convex hull of the merged vertices: triangles with their unit normals, offsets and areas, and its volume.
+struct Hull {
+  std::vector<std::array<int, 3>> tri;
+  std::vector<Vec3> tn;
+  std::vector<double> td, ta;
+  double volume = 0.0;
+};
+
+// 3. Convex hull (exact predicates) and the deviation of the surface from it.
+Hull convex_hull_check(const ObjImportOptions& opt, const BodyInput& B, ImportedBody& body) {
+  const auto hull = cgal::convex_hull_triangles(B.xm);
+  if (hull.empty()) B.fail("zero volume (all vertices are coplanar)");
   Vec3 ref = Vec3::Zero();
-  for (const Vec3& p : xm) ref += p;
-  ref /= static_cast<double>(xm.size());
+  for (const Vec3& p : B.xm) ref += p;
+  ref /= static_cast<double>(B.xm.size());
   std::vector<std::vector<int>> hull_faces;
   for (const auto& t : hull) hull_faces.push_back({t[0], t[1], t[2]});
-  const double v_hull = signed_volume(xm, hull_faces, ref);
-  if (!(v_hull > 0.0)) fail("zero volume");
-  double v_mesh = signed_volume(xm, faces, ref);
+  const double v_hull = signed_volume(B.xm, hull_faces, ref);
+  if (!(v_hull > 0.0)) B.fail("zero volume");
+  double v_mesh = signed_volume(B.xm, B.faces, ref);
   if (v_mesh < 0.0) {
     body.reoriented = true;
     v_mesh = -v_mesh;
@@ -272,34 +291,43 @@ ImportedBody build_body(const RawObject& obj, const std::vector<Vec3>& verts, co
   std::vector<Vec3> tn(hull.size());
   std::vector<double> td(hull.size()), ta(hull.size());
   for (std::size_t t = 0; t < hull.size(); ++t) {
-    const Vec3 a = (xm[hull[t][1]] - xm[hull[t][0]]).cross(xm[hull[t][2]] - xm[hull[t][0]]);
+    const Vec3 a = (B.xm[hull[t][1]] - B.xm[hull[t][0]]).cross(B.xm[hull[t][2]] - B.xm[hull[t][0]]);
     ta[t] = 0.5 * a.norm();
     tn[t] = a.normalized();
-    td[t] = tn[t].dot(xm[hull[t][0]]);
+    td[t] = tn[t].dot(B.xm[hull[t][0]]);
   }
   double depth_max = 0.0;
   int deepest = 0;
-  for (std::size_t i = 0; i < xm.size(); ++i) {
+  for (std::size_t i = 0; i < B.xm.size(); ++i) {
     double depth = std::numeric_limits<double>::infinity();
     for (std::size_t t = 0; t < hull.size(); ++t)
-      if (ta[t] > 0.0) depth = std::min(depth, std::max(0.0, td[t] - tn[t].dot(xm[i])));
+      if (ta[t] > 0.0) depth = std::min(depth, std::max(0.0, td[t] - tn[t].dot(B.xm[i])));
     if (depth > depth_max) {
       depth_max = depth;
       deepest = static_cast<int>(i);
     }
   }
-  body.hull_deviation = depth_max / D;
-  if (depth_max > opt.convex_rel * D)
-    fail("non-convex: " + vname(deepest) + " lies " + fmt(depth_max / D) +
+  body.hull_deviation = depth_max / B.D;
+  if (depth_max > opt.convex_rel * B.D)
+    B.fail("non-convex: " + B.vname(deepest) + " lies " + fmt(depth_max / B.D) +
          " body sizes inside the convex hull (tolerance " + fmt(opt.convex_rel) + ")");
   const double deficit = (v_hull - v_mesh) / v_hull;
   if (deficit > opt.convex_rel)
-    fail("non-convex: the surface encloses " + fmt(100 * deficit) + " % less volume than its convex hull (tolerance " +
+    B.fail("non-convex: the surface encloses " + fmt(100 * deficit) + " % less volume than its convex hull (tolerance " +
          fmt(100 * opt.convex_rel) + " %)");
   if (-deficit > opt.convex_rel)
-    fail("self-overlapping surface: encloses " + fmt(-100 * deficit) + " % more volume than its convex hull");
+    B.fail("self-overlapping surface: encloses " + fmt(-100 * deficit) + " % more volume than its convex hull");
+  return {hull, tn, td, ta, v_hull};
+}
 
-  // 4. Group hull triangles into near-coplanar faces by region growing (largest triangles seed first).
+// 4. The face planes: hull triangles grouped into near-coplanar faces, each plane fitted to the input faces it
+// absorbed, in a canonical order.
+void face_planes(const Hull& H, const ObjImportOptions& opt, const BodyInput& B, const ImportedBody& body,
+                 std::vector<Vec3>& pn, std::vector<double>& pd) {
+  const auto& hull = H.tri;
+  const auto& tn = H.tn;
+  const auto& ta = H.ta;
+  // Region growing over the hull triangles, largest triangles seeding first.
   std::map<std::pair<int, int>, int> tri_of_edge;
   for (std::size_t t = 0; t < hull.size(); ++t)
     for (int k = 0; k < 3; ++k) tri_of_edge[{hull[t][k], hull[t][(k + 1) % 3]}] = static_cast<int>(t);
@@ -307,11 +335,9 @@ ImportedBody build_body(const RawObject& obj, const std::vector<Vec3>& verts, co
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return ta[a] > ta[b]; });
   std::vector<int> group(hull.size(), -1);
-  std::vector<int> face_group(faces.size(), -1);
-  std::vector<Vec3> pn;
-  std::vector<double> pd;
+  std::vector<int> face_group(B.faces.size(), -1);
   std::vector<int> first_member;  // per group: smallest input face it absorbed (INT_MAX: none)
-  const double coplanar = opt.coplanar_rel * D;
+  const double coplanar = opt.coplanar_rel * B.D;
   for (int seed : order) {
     if (group[seed] >= 0) continue;
     const int gid = static_cast<int>(pn.size());
@@ -321,7 +347,7 @@ ImportedBody build_body(const RawObject& obj, const std::vector<Vec3>& verts, co
     group[seed] = gid;
     for (std::size_t q = 0; q < queue.size(); ++q) {
       const int t = queue[q];
-      const Vec3 c = (xm[hull[t][0]] + xm[hull[t][1]] + xm[hull[t][2]]) / 3.0;
+      const Vec3 c = (B.xm[hull[t][0]] + B.xm[hull[t][1]] + B.xm[hull[t][2]]) / 3.0;
       area_vec += ta[t] * tn[t];
       moment += ta[t] * c;
       area += ta[t];
@@ -331,7 +357,7 @@ ImportedBody build_body(const RawObject& obj, const std::vector<Vec3>& verts, co
         const int u = tri_of_edge.at({hull[t][(k + 1) % 3], hull[t][k]});
         if (group[u] >= 0) continue;
         bool flat = tn[u].dot(n) > 0.0;
-        for (int j = 0; j < 3 && flat; ++j) flat = std::abs(n.dot(xm[hull[u][j]]) - d) <= coplanar;
+        for (int j = 0; j < 3 && flat; ++j) flat = std::abs(n.dot(B.xm[hull[u][j]]) - d) <= coplanar;
         if (flat) {
           group[u] = gid;
           queue.push_back(u);
@@ -349,14 +375,14 @@ ImportedBody build_body(const RawObject& obj, const std::vector<Vec3>& verts, co
     vs.erase(std::unique(vs.begin(), vs.end()), vs.end());
     Vec3 newell = Vec3::Zero();
     std::vector<int> members;
-    for (std::size_t f = 0; f < faces.size(); ++f) {
+    for (std::size_t f = 0; f < B.faces.size(); ++f) {
       if (face_group[f] >= 0) continue;
       bool inside = true;
-      for (int m : faces[f]) inside = inside && std::binary_search(vs.begin(), vs.end(), m);
+      for (int m : B.faces[f]) inside = inside && std::binary_search(vs.begin(), vs.end(), m);
       if (!inside) continue;
       Vec3 nf = Vec3::Zero();
-      const auto& o = faces_orig[f];
-      for (std::size_t k = 0; k < o.size(); ++k) nf += x[o[k]].cross(x[o[(k + 1) % o.size()]]);
+      const auto& o = B.faces_orig[f];
+      for (std::size_t k = 0; k < o.size(); ++k) nf += B.x[o[k]].cross(B.x[o[(k + 1) % o.size()]]);
       if (body.reoriented) nf = -nf;
       if (!(nf.dot(n0) > 0.9 * nf.norm())) continue;
       face_group[f] = gid;
@@ -374,8 +400,8 @@ ImportedBody build_body(const RawObject& obj, const std::vector<Vec3>& verts, co
     double dsum = 0.0;
     int cnt = 0;
     for (int f : members)
-      for (int i : faces_orig[f]) {
-        dsum += n.dot(x[i]);
+      for (int i : B.faces_orig[f]) {
+        dsum += n.dot(B.x[i]);
         ++cnt;
       }
     pn.push_back(n);
@@ -404,17 +430,21 @@ ImportedBody build_body(const RawObject& obj, const std::vector<Vec3>& verts, co
     pd.swap(pd2);
   }
 
-  // 5. Exact rebuild as the intersection of the face half-spaces; drop slivers and repeat.
+}
+
+// 5. Exact rebuild as the intersection of the face half-spaces; drop slivers and repeat; the final checks.
+void rebuild(const std::vector<Vec3>& pn, const std::vector<double>& pd, double v_hull, const ObjImportOptions& opt,
+             const BodyInput& B, ImportedBody& body) {
   std::vector<char> active(pn.size(), 1);
-  const Vec3 lo = box.lo - Vec3::Constant(D), hi = box.hi + Vec3::Constant(D);
-  const double eps = 1e-12 * D;
+  const Vec3 lo = B.box.lo - Vec3::Constant(B.D), hi = B.box.hi + Vec3::Constant(B.D);
+  const double eps = 1e-12 * B.D;
   std::vector<ClipFace> cut;
   int slivers = 0;
   for (std::size_t pass = 0; pass <= pn.size(); ++pass) {
     cut = intersect_halfspaces(pn, pd, active, lo, hi, eps);
     bool dropped = false;
     for (const ClipFace& f : cut) {
-      if (f.plane < 0) fail("internal: face planes do not bound the hull");
+      if (f.plane < 0) B.fail("internal: face planes do not bound the hull");
       Vec3 a = Vec3::Zero();
       double perimeter = 0.0;
       for (std::size_t k = 0; k < f.loop.size(); ++k) {
@@ -422,7 +452,7 @@ ImportedBody build_body(const RawObject& obj, const std::vector<Vec3>& verts, co
         perimeter += (f.loop[(k + 1) % f.loop.size()] - f.loop[k]).norm();
       }
       const double width = a.norm() / perimeter;  // 2·area/perimeter with |a| = 2·area
-      if (width < opt.sliver_rel * D) {
+      if (width < opt.sliver_rel * B.D) {
         active[f.plane] = 0;
         ++slivers;
         dropped = true;
@@ -445,16 +475,36 @@ ImportedBody build_body(const RawObject& obj, const std::vector<Vec3>& verts, co
   }
   if (static_cast<int>(out_v.size()) > ConvexPolyhedron::kMaxVertices ||
       static_cast<int>(out_f.size()) > ConvexPolyhedron::kMaxFaces)
-    fail("over capacity: the repaired body has " + std::to_string(out_v.size()) + " vertices and " +
+    B.fail("over capacity: the repaired body has " + std::to_string(out_v.size()) + " vertices and " +
          std::to_string(out_f.size()) + " faces (capacity " + std::to_string(ConvexPolyhedron::kMaxVertices) + " / " +
          std::to_string(ConvexPolyhedron::kMaxFaces) + ")");
-  body.shape = ConvexPolyhedron::from_faces(out_v, out_f, label);
+  body.shape = ConvexPolyhedron::from_faces(out_v, out_f, B.label);
   body.volume = volume(body.shape);
-  body.dropped_faces = degenerate + slivers;
+  body.dropped_faces = B.degenerate + slivers;
   body.merged_faces = std::max(0, body.input_faces - body.dropped_faces - static_cast<int>(out_f.size()));
   if (std::abs(body.volume - v_hull) > opt.convex_rel * v_hull)
-    fail("repair changed the volume by " + fmt(100 * (body.volume - v_hull) / v_hull) + " % (tolerance " +
+    B.fail("repair changed the volume by " + fmt(100 * (body.volume - v_hull) / v_hull) + " % (tolerance " +
          fmt(100 * opt.convex_rel) + " %)");
+}
+
+ImportedBody build_body(const RawObject& obj, const std::vector<Vec3>& verts, const std::vector<int>& vert_line,
+                        const ObjImportOptions& opt, const std::string& source) {
+  BodyInput B;
+  B.label = source + ": object '" + obj.name + "' (line " + std::to_string(obj.line) + ")";
+  B.vert_line = &vert_line;
+  ImportedBody body;
+  body.name = obj.name;
+  body.line = obj.line;
+  body.input_faces = static_cast<int>(obj.faces.size());
+  if (obj.faces.empty()) B.fail("has no faces");
+  gather_vertices(obj, verts, B, body);
+  merge_vertices(obj, opt, B, body);
+  check_surface(opt, B);
+  const Hull hull = convex_hull_check(opt, B, body);
+  std::vector<Vec3> pn;
+  std::vector<double> pd;
+  face_planes(hull, opt, B, body, pn, pd);
+  rebuild(pn, pd, hull.volume, opt, B, body);
   return body;
 }
 

@@ -321,29 +321,44 @@ void mark_coplanar(const ConvexPolyhedron& a, const Vec3& n, const double* s, do
   }
 }
 
-}  // namespace
+// ---- overlap(), in named steps: set-up (hint, boxes, local frame), the cut plan (coherent or from the whole
+// distance table), the clipping, and the integration over the faces of the intersection.
 
-bool overlap(const ConvexPolyhedron& a, const ConvexPolyhedron& b, Overlap& out, OverlapHint* hint) {
-  return overlap(a, b, a.aabb(), b.aabb(), out, hint);
+// The pair in the local frame: set up once, read by the planning, the clipping and the integration.
+struct PairFrame {
+  int nva = 0, nfa = 0, nfb = 0;
+  double eps = 0.0;   // on-plane tolerance
+  Vec3 o;             // local origin (exactly representable shift)
+  alignas(16) std::array<double, ConvexPolyhedron::kMaxVertices> ax, ay, az;  // A's vertices as columns
+  std::array<Vec3, ConvexPolyhedron::kMaxVertices> va;                         // A's vertices
+  std::array<std::uint8_t, ConvexPolyhedron::kMaxFaces> both;  // A face lying in a B plane, same outward normal
+  std::array<Vec3, kMaxPlanes> nrm;                            // every face plane of the pair: A's, then B's
+  std::array<double, ConvexPolyhedron::kMaxFaces> db;          // B's plane offsets in the frame (when anchored)
+  std::array<std::array<double, ConvexPolyhedron::kMaxVertices>, 2> row;  // first cutting row + scratch
+
+  // B's plane g re-anchored at one of its vertices in the local frame.
+  double anchor(const ConvexPolyhedron& b, int g) const { return nrm[nfa + g].dot(b.vertex(b.face_vertex(g, 0)) - o); }
+};
+
+// The planes of B that cut A, in clipping order (the first from its table row `first_row`).
+struct CutPlan {
+  std::array<std::uint8_t, ConvexPolyhedron::kMaxFaces> plane, depth;
+  int n = 0, first_row = 0;
+  bool coherent = false;  // planned from the hint's first cut: the others are tested on the clipped polytope
+};
+
+// 1. Temporal coherence: the plane that separated last time.
+inline bool hint_separates(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const OverlapHint* hint) {
+  if (!hint || hint->separating_face < 0) return false;
+  const int f = hint->separating_face, nfa = a.num_faces();
+  if (f < nfa) return separates(a.normal(f), a.offset(f), b);
+  if (f - nfa < b.num_faces()) return separates(b.normal(f - nfa), b.offset(f - nfa), a);
+  return false;
 }
 
-bool overlap(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Aabb& box_a, const Aabb& box_b,
-             Overlap& out, OverlapHint* hint) {
-  out = Overlap{};
-  const int nva = a.num_vertices(), nfa = a.num_faces(), nvb = b.num_vertices(), nfb = b.num_faces();
-  if (nva < 4 || nvb < 4) return false;
-
-  // 1. Temporal coherence: the plane that separated last time.
-  if (hint && hint->separating_face >= 0) {
-    const int f = hint->separating_face;
-    if (f < nfa) {
-      if (separates(a.normal(f), a.offset(f), b)) return false;
-    } else if (f - nfa < nfb) {
-      if (separates(b.normal(f - nfa), b.offset(f - nfa), a)) return false;
-    }
-  }
-
-  // 2. AABBs (also give the local origin and the size scale).
+// 2.–3. AABBs (false: disjoint), then the tolerance, the local origin, A and every face normal in that frame.
+inline bool set_up_frame(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Aabb& box_a, const Aabb& box_b,
+                         OverlapHint* hint, PairFrame& F) {
   const Vec3 &loa = box_a.lo, &hia = box_a.hi, &lob = box_b.lo, &hib = box_b.hi;
   if ((hia.array() < lob.array()).any() || (hib.array() < loa.array()).any()) {
     if (hint) hint->separating_face = -1;
@@ -352,103 +367,104 @@ bool overlap(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Aabb& b
   const double mag = std::max(std::max(loa.cwiseAbs().maxCoeff(), hia.cwiseAbs().maxCoeff()),
                               std::max(lob.cwiseAbs().maxCoeff(), hib.cwiseAbs().maxCoeff()));
   const double size = std::max((hia - loa).maxCoeff(), (hib - lob).maxCoeff());
-  const double eps = kOnPlaneUlps * std::numeric_limits<double>::epsilon() * (size + mag);
-  const Vec3 o = detail::exact_shift_origin(0.25 * ((loa + hia) + (lob + hib)), mag);
-
-  // 3. A in the local frame (also as coordinate columns for the distance table).
-  alignas(16) std::array<double, ConvexPolyhedron::kMaxVertices> ax, ay, az;
-  std::array<Vec3, ConvexPolyhedron::kMaxVertices> va;
-  std::array<std::uint8_t, ConvexPolyhedron::kMaxFaces> both;  // A face lying in a B plane, same outward normal
-  for (int i = 0; i < nva; ++i) {
-    va[i] = a.vertex(i) - o;
-    ax[i] = va[i].x();
-    ay[i] = va[i].y();
-    az[i] = va[i].z();
+  F.eps = kOnPlaneUlps * std::numeric_limits<double>::epsilon() * (size + mag);
+  F.o = detail::exact_shift_origin(0.25 * ((loa + hia) + (lob + hib)), mag);
+  for (int i = 0; i < F.nva; ++i) {
+    F.va[i] = a.vertex(i) - F.o;
+    F.ax[i] = F.va[i].x();
+    F.ay[i] = F.va[i].y();
+    F.az[i] = F.va[i].z();
   }
-  for (int f = 0; f < nfa; ++f) both[f] = 0;
+  for (int f = 0; f < F.nfa; ++f) F.both[f] = 0;
+  // B's planes are re-anchored in the frame only when needed (anchor()): a plane that the polytope's bounding
+  // sphere clears in world coordinates never is (clip_pair).
+  for (int f = 0; f < F.nfa; ++f) F.nrm[f] = a.normal(f);
+  for (int g = 0; g < F.nfb; ++g) F.nrm[F.nfa + g] = b.normal(g);
+  return true;
+}
 
-  // 4. B's planes in the local frame, re-anchored at one of their vertices (when needed: a plane that the
-  // polytope's bounding sphere clears in world coordinates is never anchored, see step 5).
-  std::array<Vec3, kMaxPlanes> nrm;  // every face plane of the pair: A's, then B's
-  std::array<double, ConvexPolyhedron::kMaxFaces> db;
-  for (int f = 0; f < nfa; ++f) nrm[f] = a.normal(f);
-  for (int g = 0; g < nfb; ++g) nrm[nfa + g] = b.normal(g);
-  auto anchor = [&](int g) { return nrm[nfa + g].dot(b.vertex(b.face_vertex(g, 0)) - o); };
-  std::array<std::array<double, ConvexPolyhedron::kMaxVertices>, 2> row;  // first cutting row + scratch
-  std::array<std::uint8_t, ConvexPolyhedron::kMaxFaces> cut_plane, cut_depth;
-  int ncut = 0, first_row = 0;
+// 4a. Temporal coherence: the plane clipped first last time usually still cuts deepest. Then only its row of
+// the table is computed; the other planes are tested on the clipped polytope (clip_pair), which is small.
+// False: that plane separates the pair (hint updated).
+inline bool plan_from_hint(const ConvexPolyhedron& b, PairFrame& F, OverlapHint* hint, CutPlan& plan) {
+  if (!(hint && hint->first_cut >= 0 && hint->first_cut < F.nfb)) return true;
+  const int g = hint->first_cut;
+  F.db[g] = F.anchor(b, g);
+  int npos, nneg;
+  distance_row(F.ax.data(), F.ay.data(), F.az.data(), F.nva, F.nrm[F.nfa + g], F.db[g], F.eps, F.row[0].data(), npos,
+               nneg);
+  if (nneg == 0) {  // A lies on or outside this plane of B
+    hint->separating_face = static_cast<std::int16_t>(F.nfa + g);
+    hint->first_cut = -1;
+    return false;
+  }
+  if (npos > 0) {
+    plan.coherent = true;
+    plan.plane[0] = static_cast<std::uint8_t>(g);
+    plan.n = 1;
+    for (int h = 0; h < F.nfb; ++h)
+      if (h != g) plan.plane[plan.n++] = static_cast<std::uint8_t>(h);
+  }
+  return true;
+}
 
-  // 4a. Temporal coherence: the plane clipped first last time usually still cuts deepest. Then only its row
-  // of the table is computed; the other planes are tested on the clipped polytope (step 5), which is small.
-  bool coherent = false;
-  if (hint && hint->first_cut >= 0 && hint->first_cut < nfb) {
-    const int g = hint->first_cut;
-    db[g] = anchor(g);
+// 4b. Otherwise the whole table: separation, coplanarity, and the planes that cut, deepest first. False: a
+// plane of B separates the pair (hint updated).
+inline bool plan_from_table(const ConvexPolyhedron& a, const ConvexPolyhedron& b, PairFrame& F, OverlapHint* hint,
+                            CutPlan& plan) {
+  const double eps = F.eps;  // locals: distance_row and mark_coplanar are out of line
+  const int nfa = F.nfa, nva = F.nva, nfb = F.nfb;
+  const Vec3 o = F.o;
+  int best = -1;
+  for (int g = 0; g < nfb; ++g) {
+    const int r = best >= 0 ? 1 - plan.first_row : plan.first_row;
+    const Vec3& n = F.nrm[nfa + g];
+    F.db[g] = n.dot(b.vertex(b.face_vertex(g, 0)) - o);
     int npos, nneg;
-    distance_row(ax.data(), ay.data(), az.data(), nva, nrm[nfa + g], db[g], eps, row[0].data(), npos, nneg);
+    distance_row(F.ax.data(), F.ay.data(), F.az.data(), nva, n, F.db[g], eps, F.row[r].data(), npos, nneg);
     if (nneg == 0) {  // A lies on or outside this plane of B
-      hint->separating_face = static_cast<std::int16_t>(nfa + g);
-      hint->first_cut = -1;
+      if (hint) hint->separating_face = static_cast<std::int16_t>(nfa + g);
       return false;
     }
-    if (npos > 0) {
-      coherent = true;
-      cut_plane[0] = static_cast<std::uint8_t>(g);
-      ncut = 1;
-      for (int h = 0; h < nfb; ++h)
-        if (h != g) cut_plane[ncut++] = static_cast<std::uint8_t>(h);
+    if (npos == 0) {  // does not cut A
+      if (nva - nneg >= 3) mark_coplanar(a, n, F.row[r].data(), eps, F.both.data());
+      continue;
+    }
+    plan.plane[plan.n] = static_cast<std::uint8_t>(g);
+    plan.depth[plan.n] = static_cast<std::uint8_t>(npos);
+    if (best < 0 || npos > plan.depth[best]) {
+      best = plan.n;
+      plan.first_row = r;
+    }
+    ++plan.n;
+  }
+  if (plan.n > 0) {
+    std::swap(plan.plane[0], plan.plane[best]);
+    std::swap(plan.depth[0], plan.depth[best]);
+    for (int k = 2; k < plan.n; ++k) {  // remaining planes by decreasing number of A vertices cut off
+      const std::uint8_t pl = plan.plane[k], dp = plan.depth[k];
+      int j = k - 1;
+      while (j >= 1 && plan.depth[j] < dp) {
+        plan.plane[j + 1] = plan.plane[j];
+        plan.depth[j + 1] = plan.depth[j];
+        --j;
+      }
+      plan.plane[j + 1] = pl;
+      plan.depth[j + 1] = dp;
     }
   }
+  return true;
+}
 
-  // 4b. Otherwise the whole table: separation, coplanarity, and the planes that cut, deepest first.
-  if (!coherent) {
-    int best = -1;
-    for (int g = 0; g < nfb; ++g) {
-      const int r = best >= 0 ? 1 - first_row : first_row;
-      db[g] = anchor(g);
-      int npos, nneg;
-      distance_row(ax.data(), ay.data(), az.data(), nva, nrm[nfa + g], db[g], eps, row[r].data(), npos, nneg);
-      if (nneg == 0) {  // A lies on or outside this plane of B
-        if (hint) hint->separating_face = static_cast<std::int16_t>(nfa + g);
-        return false;
-      }
-      if (npos == 0) {  // does not cut A
-        if (nva - nneg >= 3) mark_coplanar(a, nrm[nfa + g], row[r].data(), eps, both.data());
-        continue;
-      }
-      cut_plane[ncut] = static_cast<std::uint8_t>(g);
-      cut_depth[ncut] = static_cast<std::uint8_t>(npos);
-      if (best < 0 || npos > cut_depth[best]) {
-        best = ncut;
-        first_row = r;
-      }
-      ++ncut;
-    }
-    if (ncut > 0) {
-      std::swap(cut_plane[0], cut_plane[best]);
-      std::swap(cut_depth[0], cut_depth[best]);
-      for (int k = 2; k < ncut; ++k) {  // remaining planes by decreasing number of A vertices cut off
-        const std::uint8_t pl = cut_plane[k], dp = cut_depth[k];
-        int j = k - 1;
-        while (j >= 1 && cut_depth[j] < dp) {
-          cut_plane[j + 1] = cut_plane[j];
-          cut_depth[j + 1] = cut_depth[j];
-          --j;
-        }
-        cut_plane[j + 1] = pl;
-        cut_depth[j + 1] = dp;
-      }
-    }
-  }
-
-  // 5. Clip, the first plane from its table row (per polyhedron vertex), the others from distances on the
-  // current polytope.
-  Polytope P;
+// 5. Clip A by the planned planes into P: the first from its table row (per polyhedron vertex), the others
+// from distances on the current polytope. False: the intersection is empty (hint updated).
+inline bool clip_pair(const ConvexPolyhedron& a, const ConvexPolyhedron& b, PairFrame& F, const CutPlan& plan,
+                      OverlapHint* hint, Polytope& P) {
   const VertexGraph& gr = a.graph();
-  if (ncut == 0) {  // A lies inside every plane of B
+  if (plan.n == 0) {  // A lies inside every plane of B
     P.nv = gr.n;
     for (int i = 0; i < gr.n; ++i) {
-      P.x[i] = va[gr.vertex[i]];
+      P.x[i] = F.va[gr.vertex[i]];
       P.nbr[i] = gr.nbr[i];
       P.rev[i] = gr.rev[i];
       P.face[i] = gr.face[i];
@@ -458,9 +474,13 @@ bool overlap(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Aabb& b
   Vec3 sc = Vec3::Zero();                                  // bounding sphere of P (set after the first cut)
   double sr = std::numeric_limits<double>::infinity();
   Vec3 scw = Vec3::Zero();
-  for (int k = 0; k < ncut; ++k) {
-    const int g = cut_plane[k];
-    const Vec3& n = nrm[nfa + g];
+  // The frame's scalars as locals: the clip kernels are out of line and could otherwise force reloads.
+  const double eps = F.eps;
+  const int nfa = F.nfa, nva = F.nva;
+  const Vec3 o = F.o;
+  for (int k = 0; k < plan.n; ++k) {
+    const int g = plan.plane[k];
+    const Vec3& n = F.nrm[nfa + g];
     int npos = 0, nneg = 0, non = 0;  // strictly outside, strictly inside, on the plane
     if (k == 0) {
       npos = nneg = 1;  // it cuts A (4a, 4b); first_clip() classifies
@@ -470,7 +490,7 @@ bool overlap(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Aabb& b
       // strictly inside. Tested in world coordinates (world offset, centre sc + o): the margin 2 eps dwarfs the
       // round-off of either distance (~ε (size + |coordinates|)).
       if (nx * scw.x() + ny * scw.y() + nz * scw.z() - b.offset(g) + sr < -2.0 * eps) continue;
-      const double d = db[g] = anchor(g);
+      const double d = F.db[g] = n.dot(b.vertex(b.face_vertex(g, 0)) - o);
       for (int i = 0; i < P.nv; ++i) {
         s[i] = nx * P.x[i].x() + ny * P.x[i].y() + nz * P.x[i].z() - d;
         npos += s[i] > eps;
@@ -479,14 +499,14 @@ bool overlap(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Aabb& b
       non = P.nv - npos - nneg;
     }
     if (npos == 0) {  // does not cut the polytope
-      if (coherent && non >= 3) {  // coplanarity as in 4b, from this plane's distances of A's own vertices
+      if (plan.coherent && non >= 3) {  // coplanarity as in 4b, from this plane's distances of A's own vertices
         int pa, na;
-        distance_row(ax.data(), ay.data(), az.data(), nva, n, db[g], eps, row[1].data(), pa, na);
-        if (pa == 0) mark_coplanar(a, n, row[1].data(), eps, both.data());
+        distance_row(F.ax.data(), F.ay.data(), F.az.data(), nva, n, F.db[g], eps, F.row[1].data(), pa, na);
+        if (pa == 0) mark_coplanar(a, n, F.row[1].data(), eps, F.both.data());
       }
       continue;
     }
-    const ClipResult r = k == 0    ? first_clip(gr, va.data(), row[first_row].data(), eps, nfa + g, P)
+    const ClipResult r = k == 0    ? first_clip(gr, F.va.data(), F.row[plan.first_row].data(), eps, nfa + g, P)
                          : nneg == 0 ? ClipResult::kEmpty
                                      : clip(P, s.data(), eps, nfa + g);
     if (k == 0 && r == ClipResult::kCut) {  // the sphere about the vertex mean of the first cut
@@ -506,12 +526,12 @@ bool overlap(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Aabb& b
     }
     return false;
   }
-  if (hint) {
-    hint->separating_face = -1;
-    hint->first_cut = static_cast<std::int8_t>(ncut > 0 ? cut_plane[0] : -1);
-  }
+  return true;
+}
 
-  // 6. Integrate over the faces of I (walked from the graph), pyramids from the vertex mean r0.
+// 6. Integrate over the faces of I (walked from the graph), pyramids from the vertex mean r0. False: no volume.
+inline bool integrate(Polytope& P, const PairFrame& F, Overlap& out) {
+  const int nfa = F.nfa;
   Vec3 r0 = Vec3::Zero();
   for (int i = 0; i < P.nv; ++i) r0 += P.x[i];
   r0 /= P.nv;
@@ -526,7 +546,7 @@ bool overlap(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Aabb& b
     for (int j0 = 0; j0 < 3; ++j0) {
       if (seen[v0] & (1u << j0)) continue;
       const int pl = P.face[v0][j0];
-      const Vec3& n = nrm[pl];
+      const Vec3& n = F.nrm[pl];
       // Counter-clockwise from v0: leave towards nbr[j0], then at each vertex turn as VertexGraph says.
       seen[v0] |= static_cast<std::uint8_t>(1u << j0);
       const Vec3& p0 = P.x[v0];
@@ -551,7 +571,7 @@ bool overlap(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Aabb& b
       const double h = n.dot(p0);
       vol6 += a2 * h;
       mom24 += h * q6;
-      const int kind = pl < nfa ? (both[pl] ? 2 : 0) : 1;
+      const int kind = pl < nfa ? (F.both[pl] ? 2 : 0) : 1;
       S2[kind] += a2 * n;
       M6[kind] += q6.cross(n);
     }
@@ -562,11 +582,39 @@ bool overlap(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Aabb& b
   const Vec3 Sa = 0.5 * S2[0] + 0.25 * S2[2];
   const Vec3 Sb = 0.5 * S2[1] + 0.25 * S2[2];
   out.volume = V;
-  out.centroid = o + r0 + c;
+  out.centroid = F.o + r0 + c;
   out.area_vector = Sa;
   out.moment_a = (M6[0] + 0.5 * M6[2]) / 6.0 - c.cross(Sa);
   out.moment_b = (M6[1] + 0.5 * M6[2]) / 6.0 - c.cross(Sb);
   return true;
+}
+
+}  // namespace
+
+bool overlap(const ConvexPolyhedron& a, const ConvexPolyhedron& b, Overlap& out, OverlapHint* hint) {
+  return overlap(a, b, a.aabb(), b.aabb(), out, hint);
+}
+
+bool overlap(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Aabb& box_a, const Aabb& box_b,
+             Overlap& out, OverlapHint* hint) {
+  out = Overlap{};
+  PairFrame F;
+  F.nva = a.num_vertices();
+  F.nfa = a.num_faces();
+  F.nfb = b.num_faces();
+  if (F.nva < 4 || b.num_vertices() < 4) return false;
+  if (hint_separates(a, b, hint)) return false;
+  if (!set_up_frame(a, b, box_a, box_b, hint, F)) return false;
+  CutPlan plan;
+  if (!plan_from_hint(b, F, hint, plan)) return false;
+  if (!plan.coherent && !plan_from_table(a, b, F, hint, plan)) return false;
+  Polytope P;
+  if (!clip_pair(a, b, F, plan, hint, P)) return false;
+  if (hint) {
+    hint->separating_face = -1;
+    hint->first_cut = static_cast<std::int8_t>(plan.n > 0 ? plan.plane[0] : -1);
+  }
+  return integrate(P, F, out);
 }
 
 }  // namespace ridgedem::geometry
