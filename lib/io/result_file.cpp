@@ -24,6 +24,7 @@ void write_result(const std::string& path, const ResultContent& c, const RunReco
     std::vector<geometry::ConvexPolyhedron> world(c.shape_of_body->size());
     for (const StateSnapshot& s : record.snapshots) {
       SnapshotView view{s.time, s.step, &s.x, &s.q, &s.v, &s.omega, nullptr};
+      view.body_floe = c.body_floe;
       if (c.vertices) {
         for (std::size_t i = 0; i < world.size(); ++i)
           (*c.shapes)[static_cast<std::size_t>((*c.shape_of_body)[i])].transform_into(Pose{s.x[i], s.q[i]}, world[i]);
@@ -32,6 +33,8 @@ void write_result(const std::string& path, const ResultContent& c, const RunReco
       if (!s.beam_state.empty()) {
         view.beam_state = &s.beam_state;
         view.beam_damage = &s.beam_damage;
+        view.beam_i = c.beam_i;
+        view.beam_j = c.beam_j;
       }
       w.write_snapshot(view);
     }

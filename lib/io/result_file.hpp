@@ -17,6 +17,11 @@ struct ResultContent {
   const std::vector<std::int32_t>* shape_of_body = nullptr;
   bool vertices = true, xdmf = true;
   std::uint64_t run_token = 0;
+  /// Per body: [[floe]] index (−1 a [[body]]) or the ridging group (0 ice, 1 rigid, 2 side, 3 pusher); optional.
+  const std::vector<std::int32_t>* body_floe = nullptr;
+  /// Per beam: the two particles (for the per-particle damage fields); optional.
+  const std::vector<std::int32_t>* beam_i = nullptr;
+  const std::vector<std::int32_t>* beam_j = nullptr;
 };
 
 /// True if `path` is a ridgedem result file (complete or not): an HDF5 file with the result's run token.

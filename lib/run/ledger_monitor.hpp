@@ -5,7 +5,7 @@
 // is the share of the energy put in that the scheme made up. An explicit step above the stability limit of a
 // fracturing lattice need not run away: the growing mode breaks the bonds it lives in and the energy it creates
 // is booked as fracture, so the windowed runaway test of the instability guard never fires while the ledger
-// drifts (cases/mini at 6.5e-4 s: 172 % of the work in). Checked every `interval` steps once the energy put in
+// drifts (cases/mini at 6.5e-4 s: 172 % of the work in; tolerance and its reason: lib/MODEL.md §6). Checked every `interval` steps once the energy put in
 // exceeds `floor`; a closure above `tolerance` throws InstabilityError (the run stops with its last good state).
 // Energy made up is positive drift; negative drift (numerical dissipation) is reported, never refused.
 #pragma once

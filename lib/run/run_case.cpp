@@ -302,8 +302,24 @@ RunReport run_case(const RunOptions& opt) {
   meta.case_source = spec.source;
   for (Observer* o : observers) o->finish(sim, record, meta);
   report.wall_time_s = wall();
+  // What users colour by in ParaView: each body's floe or ridging group, and the two particles of each beam.
+  std::vector<std::int32_t> body_floe(sim.system().state.size(), -1), beam_i, beam_j;
+  for (std::size_t f = 0; f < built.floes.size(); ++f)
+    for (std::int32_t p : built.floes[f].particles) body_floe[p] = static_cast<std::int32_t>(f);
+  if (const auto& rs = built.ridging) {
+    for (std::int32_t p : rs->floe) body_floe[p] = 0;
+    body_floe[rs->rigid] = 1;
+    for (std::int32_t p : rs->side) body_floe[p] = 2;
+    for (std::int32_t p : rs->pusher) body_floe[p] = 3;
+  }
+  if (ix.beams)
+    for (std::size_t b = 0; b < ix.beams->size(); ++b) {
+      beam_i.push_back(ix.beams->beam(b).i);
+      beam_j.push_back(ix.beams->beam(b).j);
+    }
   io::ResultContent content{&sim.system().shapes->body, &sim.system().state.shape, spec.output.vertices,
-                            spec.output.xdmf, token};
+                            spec.output.xdmf, token, &body_floe, ix.beams ? &beam_i : nullptr,
+                            ix.beams ? &beam_j : nullptr};
   io::write_result(out, content, record, meta, report.wall_time_s, sim.step_index(), dt);
   std::error_code ec;
   if (fs::exists(cp_path)) fs::remove(cp_path, ec);  // the run is complete: its checkpoint is obsolete

@@ -155,6 +155,7 @@ TEST_CASE("a floe driven into a fixed pier: /beams, beam states in snapshots, fa
   opt.out_path = (dir / "r.h5").string();
   opt.threads = 2;
   const run::RunReport rep = run::run_case(opt);
+  INFO(rep.message);
   REQUIRE(rep.status == run::RunReport::Status::completed);
 
   h5::Id f = h5::open_file(opt.out_path);
