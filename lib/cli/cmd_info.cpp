@@ -1,11 +1,13 @@
-// `ridgedem info` — build and environment facts; with a case file the resolved case, derived quantities
-// (masses, drafts, stable step) and the expected cost.
+// `ridgedem info` — build and environment facts; with a case file the resolved case (with each value's origin),
+// derived quantities (masses, drafts, stable step from build_scene, no Simulation) and the expected cost; --json
+// prints the case's numbers as one JSON object.
 #include <omp.h>
 
 #include <chrono>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
+#include <sstream>
 
 #include "cli/args.hpp"
 #include "core/build_info.hpp"
@@ -39,11 +41,76 @@ const char* motion_name(Motion m) {
   return "?";
 }
 
+/// A count that may exceed any integer type (run.duration = 1e300): exact below 2^53, else in scientific form.
+std::string count_text(double n) {
+  std::ostringstream o;
+  if (n < 9007199254740992.0) o << static_cast<long long>(n);
+  else o << std::setprecision(3) << std::scientific << n;
+  return o.str();
+}
+
+std::string json_string(const std::string& s) {
+  std::string o = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') o += '\\';
+    if (static_cast<unsigned char>(c) < 0x20) { o += ' '; continue; }
+    o += c;
+  }
+  return o + "\"";
+}
+
+std::string json_number(double x) { return std::isfinite(x) ? scene::format_number(x) : "null"; }
+
+struct Cost {
+  double steps = 0.0;          ///< whole steps for run.duration
+  long long measured = 0;      ///< steps timed
+  double wall_per_step = 0.0;  ///< [s]; 0 if none timed
+};
+
+/// Steps for the duration, and a few of them timed (at most ~0.2 s wall) to extrapolate the wall time.
+Cost measure_cost(const scene::CaseSpec& spec, scene::BuiltScene& built) {
+  Cost c;
+  c.steps = std::ceil(spec.run.duration / built.dt - 0.5);
+  integrate::Simulation sim(std::move(built.system), scene::simulation_params(spec, built));
+  const auto t0 = std::chrono::steady_clock::now();
+  double el = 0.0;
+  while (c.measured < 1000 && c.measured < c.steps && el < 0.2) {
+    sim.step();
+    ++c.measured;
+    el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  if (c.measured > 0 && el > 0) c.wall_per_step = el / static_cast<double>(c.measured);
+  return c;
+}
+
+std::size_t beam_count(const scene::BuiltScene& built) {
+  return built.interactions.beams ? built.interactions.beams->size() : 0;
+}
+
+void print_json(const std::string& path, const std::vector<std::string>& overrides) {
+  const scene::CaseSpec spec = io::read_case_file(path, overrides);
+  scene::BuiltScene built = scene::build_scene(spec);
+  const std::size_t particles = built.system.state.size(), beams = beam_count(built);
+  const double dt = built.dt, dt_crit = built.stable_step.dt_crit;
+  const std::string dt_origin = spec.run.dt ? "user" : built.provenance.origin("run.dt");
+  const Cost c = measure_cost(spec, built);
+  const int threads = omp_get_max_threads();
+  const double wall = c.wall_per_step * c.steps;
+  std::cout << "{\"case\": " << json_string(path) << ", \"name\": " << json_string(spec.info.name)
+            << ", \"particles\": " << particles << ", \"beams\": " << beams << ", \"dt\": " << json_number(dt)
+            << ", \"dt_origin\": " << json_string(dt_origin) << ", \"dt_crit\": " << json_number(dt_crit)
+            << ", \"steps\": " << json_number(c.steps) << ", \"duration\": " << json_number(spec.run.duration)
+            << ", \"threads\": " << threads << ", \"measured_steps\": " << c.measured
+            << ", \"wall_seconds\": " << (c.measured > 0 ? json_number(wall) : "null")
+            << ", \"cost_core_seconds\": " << (c.measured > 0 ? json_number(wall * threads) : "null") << "}\n";
+}
+
 void print_case(const std::string& path, const std::vector<std::string>& overrides) {
   const scene::CaseSpec spec = io::read_case_file(path, overrides);
-  std::cout << "\n# ---- resolved case: " << path << "\n" << io::resolved_case_text(spec.values);
-
   scene::BuiltScene built = scene::build_scene(spec);
+  std::cout << "\n# ---- resolved case: " << path << " (comments: unit, and where a value came from)\n"
+            << io::resolved_case_text(spec.values, &built.provenance);
+
   std::cout << "\n# ---- derived\n";
   std::cout << std::setprecision(6);
   if (built.ridging) {
@@ -91,46 +158,44 @@ void print_case(const std::string& path, const std::vector<std::string>& overrid
                 << spec.water.level - b.draft_estimate << " m if floating upright)";
     std::cout << "\n";
   }
-  integrate::Simulation sim(std::move(built.system), scene::simulation_params(spec));
-  const auto& st = sim.stable_step();
+  const auto& st = built.stable_step;
   std::cout << "stable step estimate dt_crit = " << st.dt_crit << " s (limited by " << st.where << ")\n";
-  std::cout << "time step dt = " << sim.dt() << " s" << (spec.run.dt ? "" : " (auto: dt_safety x dt_crit)") << "\n";
-  const double steps = std::ceil(spec.run.duration / sim.dt() - 0.5);
-  std::cout << "expected cost: " << static_cast<long long>(steps) << " steps for " << spec.run.duration << " s";
-  // Measure a few steps (at most ~0.2 s wall) to extrapolate the wall time.
-  const auto t0 = std::chrono::steady_clock::now();
-  long long n = 0;
-  double el = 0.0;
-  while (n < 1000 && n < steps && el < 0.2) {
-    sim.step();
-    ++n;
-    el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  }
-  if (n > 0 && el > 0)
-    std::cout << ", about " << std::setprecision(3) << el / n * steps << " s wall with " << omp_get_max_threads()
-              << " threads (from " << n << " measured steps)";
+  std::cout << "time step dt = " << built.dt << " s" << (spec.run.dt ? "" : " (auto: dt_safety x dt_crit)") << "\n";
+  const Cost c = measure_cost(spec, built);
+  std::cout << "expected cost: " << count_text(c.steps) << " steps for " << spec.run.duration << " s";
+  if (c.measured > 0)
+    std::cout << ", about " << std::setprecision(3) << c.wall_per_step * c.steps << " s wall with "
+              << omp_get_max_threads() << " threads (from " << c.measured << " measured steps)";
   std::cout << "\n";
-  const auto samples = [&](double interval) {
-    return interval > 0 ? static_cast<long long>(std::floor(spec.run.duration / interval)) + 1 : -1;
+  const auto samples = [&](double interval, double otherwise) {
+    return interval > 0 ? count_text(std::floor(spec.run.duration / interval) + 1) : count_text(otherwise);
   };
-  std::cout << "output: " << (spec.output.series_interval > 0 ? samples(spec.output.series_interval) : (long long)steps + 1)
-            << " series rows, " << (spec.output.snapshot_interval > 0 ? samples(spec.output.snapshot_interval) : 2)
-            << " snapshots\n";
+  std::cout << "output: " << samples(spec.output.series_interval, c.steps + 1) << " series rows, "
+            << samples(spec.output.snapshot_interval, 2) << " snapshots\n";
 }
 
 int run_info(const std::vector<std::string>& argv) {
-  Args args("info", argv, {}, {}, {"--set"});
+  Args args("info", argv, {"--json"}, {}, {"--set"});
   args.expect_positional(0, 1, "");
+  if (args.flag("--json")) {
+    if (args.positional().empty()) throw UsageError("info: --json needs a case file");
+    print_json(args.positional()[0], args.values("--set"));
+    return kExitOk;
+  }
   print_build();
   if (!args.positional().empty()) print_case(args.positional()[0], args.values("--set"));
   return kExitOk;
 }
 
 CommandRegistrar reg{Command{"info", "show build facts; with a case: the resolved case and its cost",
-                             "usage: ridgedem info [CASE.toml [--set section.key=value ...]]\n\n"
+                             "usage: ridgedem info [CASE.toml [--json] [--set section.key=value ...]]\n\n"
                              "Prints version, commit, compiler, dependency versions and OpenMP threads. With a\n"
                              "case file also the fully resolved case (every value explicit), masses and drafts of\n"
-                             "the bodies, the stable time-step estimate, the step used and the expected cost.",
+                             "the bodies, the stable time-step estimate, the step used and the expected cost.\n"
+                             "Each resolved value's comment says where it came from (default, or the auto rule).\n\n"
+                             "  --json   print only one JSON object: case, name, particles, beams, dt, dt_origin,\n"
+                             "           dt_crit, steps, duration, threads, measured_steps, wall_seconds and\n"
+                             "           cost_core_seconds (wall_seconds x threads; null when no step was timed)",
                              10, run_info}};
 
 }  // namespace

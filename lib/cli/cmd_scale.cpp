@@ -2,7 +2,7 @@
 // does the work) as a full resolved case (every value explicit) on stdout, with a header comment naming the
 // source, λ and the command. --set overrides apply to the SCALED case (values at the new scale, not scaled) and
 // are marked on their lines. A fixed run.dt above the scaled scene's stable-step estimate is refused (the scene
-// is built and the Simulation constructed), suggesting run.dt = "auto".
+// is built, scene::check_time_step), suggesting run.dt = "auto".
 #include <cmath>
 #include <iostream>
 #include <sstream>

@@ -49,7 +49,62 @@ std::string num(double x) {
   return o.str();
 }
 
+/// Fixed particles keep their pose bit for bit and have no velocity; other orientations are renormalised
+/// (except on a restart, which continues the checkpointed bits).
+void prepare_state(ParticleState& s, bool restart) {
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s.motion[i] == Motion::fixed) {
+      s.v[i].setZero();
+      s.omega[i].setZero();
+    } else if (!restart) {
+      s.q[i].normalize();
+    }
+  }
+}
+
+/// Buoyancy and drag from environment.water (none when water is disabled), in evaluation order.
+std::vector<std::unique_ptr<ForceTerm>> make_hydro_terms(System& sys) {
+  std::vector<std::unique_ptr<ForceTerm>> out;
+  const auto& water = sys.environment.water;
+  if (!water.enabled) return out;
+  out.push_back(std::make_unique<hydro::Buoyancy>(sys.shapes.get(), &sys.state, water, -sys.environment.gravity.z()));
+  out.push_back(std::make_unique<hydro::Drag>(sys.shapes.get(), water, &sys.exposed_faces));
+  return out;
+}
+
 }  // namespace
+
+StableStep initial_stable_step(System& sys) {
+  ParticleState s = sys.state;  // the estimate sees the state the Simulation will prepare, not this one changed
+  prepare_state(s, false);
+  geometry::PosedShapes& ps = *sys.shapes;
+  ps.world.resize(s.size());
+  ps.aabb.resize(s.size());
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    ps.body[s.shape[i]].transform_into(s.pose(i), ps.world[i]);
+    ps.aabb[i] = ps.world[i].aabb();
+  }
+  const auto hydro = make_hydro_terms(sys);
+  std::vector<const ForceTerm*> terms;
+  for (const auto& t : hydro) terms.push_back(t.get());
+  for (const auto& t : sys.terms) terms.push_back(t.get());
+  return estimate_stable_step(s, terms);
+}
+
+double choose_step(const StableStep& st, std::optional<double> dt, double dt_safety, bool allow_unstable) {
+  if (!dt) {
+    if (!std::isfinite(st.dt_crit))
+      throw InputError("run.dt", "auto", "nothing in the scene limits the step (no stiffness); give dt in seconds");
+    return dt_safety * st.dt_crit;
+  }
+  if (!(*dt > 0.0) || !std::isfinite(*dt)) throw InputError("run.dt", num(*dt), "must be a positive number of seconds");
+  if (*dt > st.dt_crit && !allow_unstable)
+    throw InputError("run.dt", num(*dt),
+                     "exceeds the estimated stable step dt_crit = " + num(st.dt_crit) + " s (limited by " + st.where +
+                         "); use dt <= " + num(st.dt_crit) + ", dt = \"auto\" (= " + num(dt_safety) +
+                         " x dt_crit) or run.allow_unstable = true");
+  return *dt;
+}
 
 Simulation::Simulation(System&& system, const SimulationParams& params)
     : sys_(std::make_unique<System>(std::move(system))), params_(params), guard_(params.guard) {
@@ -91,27 +146,14 @@ void Simulation::init(const SimulationParams& params, const SimulationCheckpoint
   if (params.rotation_iterations < 1)
     throw InputError("run.rotation_iterations", std::to_string(params.rotation_iterations), "must be >= 1");
 
-  for (std::size_t i = 0; i < n; ++i) {
-    if (s.motion[i] == Motion::fixed) {  // untouched pose (bit for bit), no velocity
-      s.v[i].setZero();
-      s.omega[i].setZero();
-    } else if (!restart) {
-      s.q[i].normalize();
-    }
-  }
+  prepare_state(s, restart != nullptr);
   pose_shapes();
 
   // Evaluation order: hydro first, then the scene's terms.
-  hydro_terms_.clear();
+  hydro_terms_ = make_hydro_terms(sys);
+  buoyancy_ = water.enabled ? static_cast<hydro::Buoyancy*>(hydro_terms_[0].get()) : nullptr;
+  drag_ = water.enabled ? static_cast<hydro::Drag*>(hydro_terms_[1].get()) : nullptr;
   order_.clear();
-  if (water.enabled) {
-    auto b = std::make_unique<hydro::Buoyancy>(sys.shapes.get(), &sys.state, water, -g.z());
-    auto d = std::make_unique<hydro::Drag>(sys.shapes.get(), water, &sys.exposed_faces);
-    buoyancy_ = b.get();
-    drag_ = d.get();
-    hydro_terms_.push_back(std::move(b));
-    hydro_terms_.push_back(std::move(d));
-  }
   for (auto& t : hydro_terms_) order_.push_back(t.get());
   for (auto& t : sys.terms) order_.push_back(t.get());
 
@@ -139,19 +181,8 @@ void Simulation::init(const SimulationParams& params, const SimulationCheckpoint
     return;
   }
 
-  if (params.dt_auto) {
-    if (!std::isfinite(stable_.dt_crit))
-      throw InputError("run.dt", "auto", "nothing in the scene limits the step (no stiffness); give dt in seconds");
-    dt_ = params.dt_safety * stable_.dt_crit;
-  } else {
-    dt_ = params.dt;
-    if (!(dt_ > 0.0) || !std::isfinite(dt_)) throw InputError("run.dt", num(dt_), "must be a positive number of seconds");
-    if (dt_ > stable_.dt_crit && !params.allow_unstable)
-      throw InputError("run.dt", num(dt_),
-                       "exceeds the estimated stable step dt_crit = " + num(stable_.dt_crit) + " s (limited by " +
-                           stable_.where + "); use dt <= " + num(stable_.dt_crit) + ", dt = \"auto\" (= " +
-                           num(params.dt_safety) + " x dt_crit) or run.allow_unstable = true");
-  }
+  dt_ = choose_step(stable_, params.dt_auto ? std::nullopt : std::optional<double>(params.dt), params.dt_safety,
+                    params.allow_unstable);
 
   time_ = 0.0;
   step_ = 0;

@@ -27,8 +27,9 @@
 // shifted to v^{−½} = v^0 − ½ dt F^0/m, l^{−½} = l^0 − ½ dt tau^0 (F^0 evaluated with v^0 as the lagged
 // velocity); with initial_velocity_half_step they are taken as v^{−½}, omega^{−½}.
 //
-// Time step: dt_auto → dt = dt_safety × estimate (stable_step.hpp, at the initial state); a given dt above the
-// estimate throws InputError("run.dt", ...) naming both numbers unless allow_unstable.
+// Time step: one rule, choose_step(): dt_auto → dt = dt_safety × estimate (stable_step.hpp, at the initial
+// state, as initial_stable_step() computes it without a Simulation); a given dt above the estimate throws
+// InputError("run.dt", ...) naming both numbers unless allow_unstable.
 //
 // Restart: checkpoint() returns everything the integrator owns beyond the System (time, step, dt, l^{n−½},
 // work_in, drag history, guard history). Re-creating the System exactly (state arrays including force/torque,
@@ -63,6 +64,16 @@ struct SimulationParams {
   int rotation_iterations = 3;      ///< fixed-point passes for R^{n+½} (>= 1; 2+ recommended)
   GuardParams guard;
 };
+
+/// The stable-step estimate that a Simulation constructed now from `system` would compute (shapes posed at the
+/// prepared initial state, then buoyancy, drag and System::terms in evaluation order), without constructing
+/// one. Poses system.shapes (the Simulation re-poses them to the same bits); leaves system.state unchanged.
+StableStep initial_stable_step(System& system);
+
+/// The time-step rule: `dt` empty ("auto") gives dt_safety × estimate.dt_crit (InputError "run.dt" when nothing
+/// limits the step); a given dt must be positive and, unless allow_unstable, at most the estimate (InputError
+/// "run.dt" naming both numbers otherwise) [s].
+double choose_step(const StableStep& estimate, std::optional<double> dt, double dt_safety, bool allow_unstable);
 
 /// Integrator-owned state for exact restarts (the System holds the rest, including F^n in state.force).
 struct SimulationCheckpoint {

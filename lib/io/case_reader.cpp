@@ -254,6 +254,11 @@ scene::CaseSpec read_case_text(const std::string& text, const std::string& sourc
 
 scene::CaseSpec read_case_file(const std::string& path, const std::vector<std::string>& overrides) {
   namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::is_directory(path, ec))
+    throw InputError("case file", path, "is a directory; give the case file inside it (e.g. " +
+                                            (fs::path(path) / "case.toml").string() + ")");
+  if (!fs::exists(path, ec)) throw InputError("case file", path, "no such file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError("case file", path, "cannot be opened");
   std::stringstream ss;
@@ -264,7 +269,7 @@ scene::CaseSpec read_case_file(const std::string& path, const std::vector<std::s
   return read_case_text(ss.str(), path, p.parent_path().string(), overrides, default_name);
 }
 
-std::string resolved_case_text(const scene::CaseValues& values) {
+std::string resolved_case_text(const scene::CaseValues& values, const scene::Provenance* provenance) {
   const Schema& schema = scene::case_schema();
   std::ostringstream o;
   o << "# Resolved case (ridgedem " << build_info::version() << "): every key explicit, defaults included.\n";
@@ -274,11 +279,17 @@ std::string resolved_case_text(const scene::CaseValues& values) {
     const auto defs = schema.keys_of(sec.name);
     for (const auto& table : it->second) {
       o << "\n" << (sec.array ? "[[" + sec.name + "]]" : "[" + sec.name + "]") << "\n";
+      const std::size_t index = static_cast<std::size_t>(&table - it->second.data());
       for (const KeyDef* k : defs) {
         auto kv = table.find(k->name);
         if (kv == table.end()) continue;
         o << k->name << " = " << scene::format_value(kv->second);
-        if (!k->unit.empty()) o << "  # [" << k->unit << "]";
+        std::string comment = k->unit.empty() ? "" : "[" + k->unit + "]";
+        if (provenance) {
+          const std::string origin = provenance->origin(schema.display_path(sec.name, index, k->name));
+          if (origin != "user") comment += (comment.empty() ? "" : " ") + origin;
+        }
+        if (!comment.empty()) o << "  # " << comment;
         o << "\n";
       }
     }

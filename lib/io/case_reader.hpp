@@ -16,7 +16,8 @@ namespace ridgedem::io {
 /// Reads and validates a case file. `overrides` are "section.key=value" assignments; the value is TOML
 /// (a bare word that is not valid TOML is taken as a string: run.dt=auto). For arrays of tables use
 /// "body[1].density=900" (one table) or "body.density=900" (every [[body]] table).
-/// case.name defaults to the case file's folder name (or its stem if the file is not called case.toml).
+/// case.name defaults to the case file's folder name (or its stem if the file is not called case.toml). A path that
+/// is a directory, or missing, is refused (InputError naming the path).
 scene::CaseSpec read_case_file(const std::string& path, const std::vector<std::string>& overrides = {});
 
 /// Same, from text. `source` names it in messages; `base_dir` is where relative paths in the case point to;
@@ -25,8 +26,10 @@ scene::CaseSpec read_case_text(const std::string& text, const std::string& sourc
                                const std::vector<std::string>& overrides = {}, const std::string& default_name = "");
 
 /// The fully resolved case as TOML: every key explicit (defaults included), in schema order, with units as
-/// comments. Reading it back gives the same CaseValues bit for bit (doubles in shortest round-trip form).
-std::string resolved_case_text(const scene::CaseValues& values);
+/// comments. Reading it back gives the same CaseValues bit for bit (doubles in shortest round-trip form). With
+/// `provenance` (scene::BuiltScene::provenance) each line's comment also says where the value came from:
+/// "default", or "auto: RULE -> VALUE" (keys the user wrote carry no mark).
+std::string resolved_case_text(const scene::CaseValues& values, const scene::Provenance* provenance = nullptr);
 
 /// The first key whose resolved value differs between two cases ("" if none), ignoring the keys listed in
 /// `ignore` (as "section.key"). Used to check that a resumed run continues the same case.

@@ -5,7 +5,6 @@
 #include <stdexcept>
 
 #include "core/error.hpp"
-#include "integrate/simulation.hpp"
 #include "scene/scene_builder.hpp"
 
 namespace ridgedem::scene {
@@ -32,15 +31,15 @@ const std::vector<KeywordRule>& keyword_rules() {
   static const std::vector<KeywordRule> rules = {
       {"run.dt", "auto", false,
        "dt_safety x the stable-step estimate of the scaled scene (which scales as sqrt(lambda))"},
-      {"ice.tau_f", "auto", true, "tau_f = sigma_f [P Table 2]"},
-      {"ice.G_f", "auto", true, "G_f = sigma_f^2 (cell_size_ratio h) / E (model.md 3.5 option B)"},
-      {"contact.stiffness", "auto", true, "k_V = E / (cell_size_ratio h) (model.md 4.3)"},
+      {"ice.tau_f", "auto", true, rule::kTauF},
+      {"ice.G_f", "auto", true, rule::kGf},
+      {"contact.stiffness", "auto", true, rule::kKv},
       {"contact.a_ref", "auto", false,
        "mean shared-face area of the tessellation: geometry-derived, it scales exactly as lambda^2 with the case"},
       {"ridging.rigid_thickness_max", "none", false, "no cap on the rigid floe thickness"},
-      {"floe.cell_size", "auto", true, "cell_size = 1.5 thickness [P Table 2]"},
-      {"floe.tau_f", "auto", true, "tau_f = sigma_f [P Table 2]"},
-      {"floe.G_f", "auto", true, "G_f = sigma_f^2 cell_size / E (model.md 3.5 option B)"},
+      {"floe.cell_size", "auto", true, rule::kFloeCellSize},
+      {"floe.tau_f", "auto", true, rule::kTauF},
+      {"floe.G_f", "auto", true, rule::kGf},
   };
   return rules;
 }
@@ -62,45 +61,25 @@ bool is_word(const CaseValues& v, const char* sec, const char* key, const char* 
 }  // namespace
 
 std::vector<std::string> resolve_derived_defaults(CaseValues& values) {
+  // The value rules of resolve() (scene/resolve.hpp), so the numbers written are the bits the scene would use.
+  const CaseSpec spec = case_spec_from_values(values, "", "");
   std::vector<std::string> notes;
-  // [[floe]] tables: the same expressions as case_spec.cpp (floe_cell_size, read_material) and
-  // scene_builder.cpp (k_V of floe[0]), table by table.
-  const Schema& schema = case_schema();
-  for (std::size_t i = 0; i < values.count("floe"); ++i) {
-    auto set = [&](const char* key, double x) {
-      values.sections["floe"][i][key] = x;
-      notes.push_back(schema.display_path("floe", i, key) + " = \"auto\" resolved BEFORE scaling to " +
-                      format_number(x) + " at the source scale (" +
-                      rule_for(std::string("floe.") + key, "auto")->reason + "), then scaled like any value");
-    };
-    const double cell = floe_cell_size(values, i);
-    const double E = values.number("floe", "E", i);
-    const double sigma_f = values.number("floe", "sigma_f", i);
-    if (is_word(values, "floe", "cell_size", "auto", i)) set("cell_size", cell);
-    if (is_word(values, "floe", "tau_f", "auto", i)) set("tau_f", sigma_f);
-    if (is_word(values, "floe", "G_f", "auto", i)) set("G_f", sigma_f * sigma_f * cell / E);
-    if (i == 0 && values.count("contact") && is_word(values, "contact", "stiffness", "auto")) {
-      values.sections["contact"][0]["stiffness"] = E / cell;
-      notes.push_back("contact.stiffness = \"auto\" resolved BEFORE scaling to " + format_number(E / cell) +
-                      " at the source scale (k_V = E / cell_size of floe[0], model.md 4.3), then scaled like any value");
+  for (const AutoValue& a : spec.autos) {
+    if (!a.keyword) continue;
+    const auto dot = a.path.rfind('.');
+    std::string sec = a.path.substr(0, dot);
+    const std::string key = a.path.substr(dot + 1);
+    std::size_t index = 0;
+    if (const auto br = sec.find('['); br != std::string::npos) {
+      index = std::stoul(sec.substr(br + 1));
+      sec.erase(br);
     }
+    const KeywordRule* r = rule_for(sec + "." + key, "auto");
+    if (!r || !r->derived) continue;
+    values.sections[sec][index][key] = a.value;
+    notes.push_back(a.path + " = \"auto\" resolved BEFORE scaling to " + format_number(a.value) +
+                    " at the source scale (" + a.rule + "), then scaled like any value");
   }
-  if (!values.count("ridging") || !values.count("ice")) return notes;
-  // Same operations, in the same order, as case_spec.cpp (tau_f, G_f) and ridging_setup.cpp (k_V), so the
-  // numbers written are the bits those would compute.
-  const double h = values.number("ridging", "h");
-  const double cell = values.number("ridging", "cell_size_ratio") * h;
-  const double E = values.number("ice", "E");
-  const double sigma_f = values.number("ice", "sigma_f");
-  auto set = [&](const char* sec, const char* key, double x) {
-    values.sections[sec][0][key] = x;
-    notes.push_back(std::string(sec) + "." + key + " = \"auto\" resolved BEFORE scaling to " + format_number(x) +
-                    " at the source scale (" + rule_for(std::string(sec) + "." + key, "auto")->reason +
-                    "), then scaled like any value");
-  };
-  if (is_word(values, "ice", "tau_f", "auto")) set("ice", "tau_f", sigma_f);
-  if (is_word(values, "ice", "G_f", "auto")) set("ice", "G_f", sigma_f * sigma_f * cell / E);
-  if (values.count("contact") && is_word(values, "contact", "stiffness", "auto")) set("contact", "stiffness", E / cell);
   return notes;
 }
 
@@ -155,10 +134,8 @@ ScaledCase scale_case(const CaseValues& input, const Schema& schema, double lamb
 }
 
 double check_time_step(const CaseSpec& spec) {
-  BuiltScene built = build_scene(spec);
   try {
-    integrate::Simulation sim(std::move(built.system), simulation_params(spec));
-    return sim.dt();
+    return build_scene(spec).dt;
   } catch (const InputError& e) {
     if (e.key != "run.dt") throw;
     throw InputError("run.dt", e.value,

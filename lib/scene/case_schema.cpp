@@ -374,6 +374,7 @@ void Schema::resolve(CaseValues& values) const {
         if (it == t.end()) {
           if (!std::holds_alternative<std::monostate>(k->default_value)) {
             t[k->name] = k->default_value;
+            values.defaulted.insert(path);
           } else if (k->required) {
             throw InputError(path, "(missing)", "required: " + k->expectation());
           }

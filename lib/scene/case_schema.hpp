@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <variant>
 #include <vector>
@@ -92,6 +93,8 @@ using TableValues = std::map<std::string, Value>;
 /// All values of a case, by section; a plain section has exactly one table (possibly empty before resolve).
 struct CaseValues {
   std::map<std::string, std::vector<TableValues>> sections;
+  /// Display paths ("run.dt", "floe[1].density") of the keys Schema::resolve filled with their default.
+  std::set<std::string> defaulted;
 
   /// Resolved value of section[index].key; throws std::out_of_range if absent.
   const Value& at(const std::string& section, const std::string& key, std::size_t index = 0) const;

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "core/error.hpp"
@@ -33,26 +34,25 @@ Motion motion_of(const std::string& s) {
   return Motion::free;
 }
 
-/// The ice material of section `sec`[index] ([ice] or a [[floe]] table). `cell_size` enters G_f = "auto".
-void read_material(const CaseValues& v, const char* sec, std::size_t index, double cell_size, double& density,
-                   bonds::BeamMaterial& m, bonds::BeamSetOptions& o) {
+/// The ice material of section `sec`[index] ([ice] or a [[floe]] table).
+void read_material(const CaseValues& v, const char* sec, std::size_t index, double& density, bonds::BeamMaterial& m,
+                   bonds::BeamSetOptions& o) {
   density = v.number(sec, "density", index);
   m.E = v.number(sec, "E", index);
   m.nu = v.number(sec, "nu", index);
   m.sigma_f = v.number(sec, "sigma_f", index);
+  // "auto" (NaN here) is filled by resolve() (scene/resolve.hpp).
   const Value& tf = v.at(sec, "tau_f", index);
-  m.tau_f = std::holds_alternative<double>(tf) ? std::get<double>(tf) : m.sigma_f;
+  m.tau_f = std::holds_alternative<double>(tf) ? std::get<double>(tf) : std::numeric_limits<double>::quiet_NaN();
   const Value& gf = v.at(sec, "G_f", index);
-  // "auto": model.md §3.5 option B (w_c = u_0 at the mean beam length d̄); bonds/ takes G_f as the total
-  // dissipated energy per unit area, sigma_f^2 d̄/(2E) + sigma_f u_0/2 = sigma_f^2 d̄ / E.
-  m.G_f = std::holds_alternative<double>(gf) ? std::get<double>(gf) : m.sigma_f * m.sigma_f * cell_size / m.E;
+  m.G_f = std::holds_alternative<double>(gf) ? std::get<double>(gf) : std::numeric_limits<double>::quiet_NaN();
   o.damping = v.string(sec, "damping", index);
   o.damping_params = {{"zeta", v.number(sec, "damping_ratio", index)}};
   o.criterion = v.string(sec, "criterion", index);
   o.softening = v.string(sec, "softening", index);
 }
 
-/// [contact] -> ContactParams (0 = "auto" for stiffness and a_ref; skin left to the caller).
+/// [contact] -> ContactParams (0 = "auto" for stiffness and a_ref, filled by resolve() and build_scene).
 contact::ContactParams read_contact(const CaseValues& v) {
   auto num_or_auto = [&](const char* key) {
     const Value& x = v.at("contact", key);
@@ -74,8 +74,7 @@ contact::ContactParams read_contact(const CaseValues& v) {
 
 double floe_cell_size(const CaseValues& v, std::size_t index) {
   const Value& cs = v.at("floe", "cell_size", index);
-  // "auto" = 1.5 h, the paper's lab-scale particle size [P Table 2].
-  return std::holds_alternative<double>(cs) ? std::get<double>(cs) : 1.5 * v.number("floe", "thickness", index);
+  return std::holds_alternative<double>(cs) ? std::get<double>(cs) : rule::floe_cell_size(v.number("floe", "thickness", index));
 }
 
 CaseSpec case_spec_from_values(CaseValues values, std::string base_dir, std::string source) {
@@ -178,9 +177,8 @@ CaseSpec case_spec_from_values(CaseValues values, std::string base_dir, std::str
     rc.profile_delta = v.vector("ridging", "profile_delta");
     rc.profile_bin = v.number("ridging", "profile_bin_ratio") * p.cell_size;
 
-    read_material(v, "ice", 0, p.cell_size, p.ice_density, p.material, p.beam_options);
+    read_material(v, "ice", 0, p.ice_density, p.material, p.beam_options);
     p.contact = read_contact(v);
-    p.contact.skin = v.number("contact", "skin_ratio") * p.cell_size;
     c.ridging = std::move(rc);
     if (v.count("body"))
       throw InputError("body", "[[body]]", "a [ridging] case builds its own bodies; remove the [[body]] tables");
@@ -198,7 +196,7 @@ CaseSpec case_spec_from_values(CaseValues values, std::string base_dir, std::str
       FloeSpec& f = fc.floe;
       const double h = v.number("floe", "thickness", i);
       const double cell = floe_cell_size(v, i);
-      read_material(v, "floe", i, cell, f.density, f.material, fc.beam_options);
+      read_material(v, "floe", i, f.density, f.material, fc.beam_options);
       if (c.water.enabled && !(f.density < c.water.density))
         throw InputError(schema.display_path("floe", i, "density"), format_number(f.density),
                          "must be below water.density (" + format_number(c.water.density) + ") for the floe to float");
@@ -279,6 +277,7 @@ CaseSpec case_spec_from_values(CaseValues values, std::string base_dir, std::str
   c.values = std::move(values);
   c.base_dir = std::move(base_dir);
   c.source = std::move(source);
+  resolve(c);
   return c;
 }
 

@@ -10,6 +10,7 @@
 #include "core/particle_state.hpp"
 #include "core/types.hpp"
 #include "scene/case_schema.hpp"
+#include "scene/resolve.hpp"
 #include "scene/ridging_setup.hpp"
 
 namespace ridgedem::scene {
@@ -103,7 +104,8 @@ struct CaseSpec {
   std::optional<ContactCase> contact;  ///< set when [contact] applies outside [ridging] (floes, or given)
   OutputSpec output;
 
-  CaseValues values;       ///< every resolved value (defaults included)
+  CaseValues values;       ///< every resolved value (defaults included; "auto" kept as the word)
+  std::vector<AutoValue> autos;  ///< the value rules resolve() applied (build_scene adds the lattice rules)
   std::string base_dir;    ///< folder of the case file (relative paths inside the case refer to it)
   std::string source;      ///< case file path or "<string>"
 };

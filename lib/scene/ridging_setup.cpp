@@ -5,16 +5,17 @@
 
 #include "core/error.hpp"
 #include "geometry/mass_properties.hpp"
+#include "scene/interactions.hpp"
 
 namespace ridgedem::scene {
 
 namespace {
 
 void require_positive(const char* key, double v) {
-  if (!(v > 0.0) || !std::isfinite(v)) throw InputError(key, std::to_string(v), "must be a positive number");
+  if (!(v > 0.0) || !std::isfinite(v)) throw InputError(key, format_number(v), "must be a positive number");
 }
 void require_nonnegative(const char* key, double v) {
-  if (!(v >= 0.0) || !std::isfinite(v)) throw InputError(key, std::to_string(v), "must be zero or positive");
+  if (!(v >= 0.0) || !std::isfinite(v)) throw InputError(key, format_number(v), "must be zero or positive");
 }
 
 std::int32_t add_fixed(integrate::System& sys, const geometry::ConvexPolyhedron& world, double density) {
@@ -26,34 +27,38 @@ std::int32_t add_fixed(integrate::System& sys, const geometry::ConvexPolyhedron&
 
 }  // namespace
 
-RidgingScene build_ridging(const RidgingParams& p, integrate::System& sys) {
+RidgingScene build_ridging(const RidgingParams& params, integrate::System& sys, std::vector<AutoValue>* autos) {
+  RidgingParams p = params;
+  resolve(p, autos);
   require_positive("ridging.h", p.h);
   require_positive("ridging.floe_length", p.floe_length);
   require_positive("ridging.floe_width", p.floe_width);
-  require_positive("ridging.cell_size", p.cell_size);
-  require_positive("ridging.ice_density", p.ice_density);
+  require_positive("ridging.cell_size_ratio", p.cell_size);
+  require_positive("ice.density", p.ice_density);
   require_positive("water.density", p.water_density);
   if (!(p.ice_density < p.water_density))
-    throw InputError("ridging.ice_density", std::to_string(p.ice_density), "must be below the water density to float");
+    throw InputError("ice.density", format_number(p.ice_density),
+                     "must be below water.density (" + format_number(p.water_density) + ") for the ice to float");
   require_positive("ridging.velocity", p.velocity);
-  require_positive("ridging.pusher_strip", p.pusher_strip);
-  require_positive("ridging.rigid_thickness", p.rigid_thickness);
+  require_positive("ridging.pusher_strip_ratio", p.pusher_strip);
+  require_positive("ridging.rigid_thickness_ratio", p.rigid_thickness);
   require_positive("ridging.rigid_length", p.rigid_length);
-  require_nonnegative("ridging.initial_gap", p.initial_gap);
-  require_nonnegative("ridging.front_amplitude", p.front_amplitude);
+  require_nonnegative("ridging.initial_gap_ratio", p.initial_gap);
+  require_nonnegative("ridging.front_amplitude_ratio", p.front_amplitude);
   if (!(p.rigid_slope_deg > 0.0 && p.rigid_slope_deg <= 90.0))
-    throw InputError("ridging.rigid_slope", std::to_string(p.rigid_slope_deg), "must be in (0, 90] degrees");
+    throw InputError("ridging.rigid_slope", format_number(p.rigid_slope_deg), "must be in (0, 90] degrees");
   if (p.periodic_y && p.side_floes)
-    throw InputError("ridging.lateral", "\"periodic\"", "periodic boundaries replace the side floes (set side_floes = false)");
+    throw InputError("ridging.lateral", "\"periodic\"", "periodic boundaries replace the side floes (RidgingParams: side_floes and periodic_y both set)");
   if (p.periodic_y && !(p.floe_width >= 4.0 * p.cell_size))
-    throw InputError("ridging.floe_width", std::to_string(p.floe_width),
+    throw InputError("ridging.floe_width", format_number(p.floe_width),
                      "a periodic channel needs a width of at least 4 cell sizes (rubble must stay below half the period)");
   if (p.side_floes) {
     require_positive("ridging.side_gap", p.side_gap);
-    require_positive("ridging.side_width", p.side_width);
+    require_positive("ridging.side_width_ratio", p.side_width);
   }
   if (p.pusher_strip >= p.floe_length)
-    throw InputError("ridging.pusher_strip", std::to_string(p.pusher_strip), "must be shorter than the floe");
+    throw InputError("ridging.pusher_strip_ratio", format_number(p.pusher_strip) + " m",
+                     "the strip (pusher_strip_ratio x cell size) must be shorter than ridging.floe_length");
   if (sys.state.size() != 0) throw Error("build_ridging: the system must be empty");
 
   RidgingScene rs;
@@ -94,7 +99,8 @@ RidgingScene build_ridging(const RidgingParams& p, integrate::System& sys) {
     }
   }
   if (rs.pusher.empty())
-    throw InputError("ridging.pusher_strip", std::to_string(p.pusher_strip), "selects no cell; make it at least one cell size");
+    throw InputError("ridging.pusher_strip_ratio", format_number(p.pusher_strip) + " m",
+                     "the strip (pusher_strip_ratio x cell size) selects no cell; make the ratio at least 1");
   double x_front = 0.0;
   for (const auto& c : floe.tessellation.cells)
     for (const Vec2& v : c.polygon) x_front = std::max(x_front, v.x());
@@ -109,8 +115,8 @@ RidgingScene build_ridging(const RidgingParams& p, integrate::System& sys) {
   rs.rigid_top = ztop_r;
   rs.rigid_bottom = zbot_r;
   if (!(p.rigid_length > ramp))
-    throw InputError("ridging.rigid_length", std::to_string(p.rigid_length),
-                     "must exceed the horizontal extent of the sloped edge (" + std::to_string(ramp) + " m)");
+    throw InputError("ridging.rigid_length", format_number(p.rigid_length),
+                     "must exceed the horizontal extent of the sloped edge (" + format_number(ramp) + " m)");
   // Periodic: one period of margin each side (see the header); side floes: the rigid floe spans them too.
   const double y_margin = p.periodic_y ? p.floe_width : (p.side_floes ? p.side_gap + p.side_width : 0.0);
   const double y_lo = -y_margin, y_hi = p.floe_width + y_margin;
@@ -142,32 +148,25 @@ RidgingScene build_ridging(const RidgingParams& p, integrate::System& sys) {
   rs.is_ice.assign(sys.state.size(), 0);
   for (std::int32_t id : rs.floe) rs.is_ice[id] = 1;
 
-  // Force terms: beams, then the bond→contact hand-over, then contacts.
+  // Force terms: the one assembly path (scene/interactions.hpp); the rigid floe spans the channel and is exempt
+  // from the periodic images.
   rs.n_beams = floe.beams.size();
-  auto beams = std::make_unique<bonds::BeamSet>(std::move(floe.beams), sys.state, p.beam_options);
-  contact::ContactParams cp = p.contact;
-  if (!(cp.k_v > 0.0)) cp.k_v = p.material.E / p.cell_size;  // model.md §4.3: k_V = E / l_c
-  if (!(cp.a_ref > 0.0)) {
-    // model.md §4.3: A_ref = the mean shared-face area of the floe (h b̄), taken from the tessellation.
-    double a = 0.0;
-    for (const auto& f : floe.tessellation.faces) a += f.area;
-    cp.a_ref = floe.tessellation.faces.empty() ? p.h * p.cell_size / std::sqrt(3.0) : a / floe.tessellation.faces.size();
+  Lattice lattice;
+  lattice.add(floe, p.h, p.cell_size, "ice");
+  ContactSetup cs;
+  cs.params = p.contact;
+  if (p.periodic_y) {
+    cs.period_y = p.floe_width;
+    cs.y_invariant.assign(sys.state.size(), 0);
+    cs.y_invariant[rs.rigid] = 1;
   }
-  if (!(cp.skin > 0.0)) cp.skin = 0.1 * p.cell_size;
-  auto contact = std::make_unique<contact::ContactModel>(*sys.shapes, cp);
-  if (p.periodic_y) {  // minimum-image contacts; the rigid floe spans the channel and is exempt from images
-    std::vector<std::uint8_t> y_invariant(sys.state.size(), 0);
-    y_invariant[rs.rigid] = 1;
-    contact->broad_phase().set_periodic_y(p.floe_width, std::move(y_invariant));
-  }
-  auto coupling = std::make_unique<BondContactCoupling>(beams.get(), contact.get(), floe.beam_faces);
-  rs.beams = beams.get();
-  rs.contact = contact.get();
-  rs.coupling = coupling.get();
-  rs.params.contact = cp;
-  sys.terms.push_back(std::move(beams));
-  sys.terms.push_back(std::move(coupling));
-  sys.terms.push_back(std::move(contact));
+  std::vector<AutoValue> lattice_autos;
+  const Interactions in = add_interactions(sys, std::move(lattice), p.beam_options, std::move(cs), lattice_autos);
+  if (autos) autos->insert(autos->end(), lattice_autos.begin(), lattice_autos.end());
+  rs.beams = in.beams;
+  rs.contact = in.contact;
+  rs.coupling = in.coupling;
+  rs.params.contact = in.contact->params();
   return rs;
 }
 

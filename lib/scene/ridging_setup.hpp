@@ -1,31 +1,7 @@
-// ridgedem/scene/ridging_setup.hpp — the ridging experiment of Muchow & Polojärvi (2024) §2.2 as a scene.
-//
-// Frame (model.md §0): x = pushing direction, y = across the channel (ridge length L = floe width), z up, still
-// water at z = z_w. Built from a few numbers (RidgingParams, every dimensional value explicit, SI):
-//   * the deformable floe: a CVT-tessellated sheet x ∈ [0, L_f], y ∈ [0, W], thickness h, floating at its
-//     hydrostatic level (z ∈ [z_w − ρ_i/ρ_w h, z_w + (1 − ρ_i/ρ_w) h]), uneven front edge at x = L_f (whole
-//     cells, seeded profile), joined by beams; pushed at constant velocity v by a KINEMATIC REAR STRIP: the
-//     cells whose centroid lies within `pusher_strip` of the rear edge move with v e_x and no rotation (model.md
-//     §7.1 default; it mimics the pusher plate of the experiments); every other cell starts with v e_x too, so
-//     there is no start-up shock;
-//   * the rigid floe: one FIXED convex polyhedron of thickness t_r (4 h, capped by a maximum in the case) at its
-//     hydrostatic level, spanning the channel and the side floes, whose even front edge slopes DOWN AND AWAY from
-//     the moving floe at `rigid_slope` from the horizontal (undercut ramp, model.md §7.1: the top front corner at
-//     x_r, the bottom front corner at x_r + t_r / tan(slope)), so incoming ice is driven down and under it;
-//   * side floes (default): two FIXED boxes of thickness h at the same level along the channel, separated from
-//     the deformable floe by the lateral gap (1 cm at lab scale);
-//   * or, instead, PERIODIC boundaries along y (periodic_y, the case key `lateral = "periodic"`), the cheaper
-//     alternative that models no more than the scene needs (issue 6): period W = floe width; the floe is a
-//     y-periodic CVT (geometry/floe_tessellation.hpp periodic_y), the cells at the seam are joined by beams to
-//     their neighbours' images at y ± W (bonds/beam.hpp Beam::offset), and contacts pair bodies by minimum image
-//     (contact/broad_phase.hpp set_periodic_y): rubble that crosses y = 0 or y = W meets the ice on the other
-//     side. Positions are never wrapped. There are no side floes; the rigid floe spans y ∈ [−W, 2W] (a margin of
-//     one period each side, so every cell and every piece of rubble that drifts less than W across meets it
-//     directly) and is the one body exempt from images (y-invariant), so each piece meets it exactly once.
-//     Limits: rubble pieces must stay below W/2 across (inflated AABB; the broad phase refuses otherwise), and
-//     the ridge probe's lines see the particles at their unwrapped y.
-// The ridging force F is the x-component of the total contact force on the rigid floe (the only force a fixed
-// body accumulates: gravity, buoyancy and drag act on free bodies only, and no beam touches it).
+// ridgedem/scene/ridging_setup.hpp — the ridging experiment of Muchow & Polojärvi (2024) §2.2 as a scene: a
+// tessellated, bonded floe pushed by a kinematic rear strip against a fixed rigid floe with an undercut edge,
+// between fixed side floes or periodic along y. Frame, geometry and limits: lib/MODEL.md §7.1. The ridging force
+// F is the x-component of the contact force on the rigid floe.
 #pragma once
 #include <cstdint>
 #include <string>
@@ -36,6 +12,7 @@
 #include "integrate/system.hpp"
 #include "scene/bond_contact_coupling.hpp"
 #include "scene/floe_builder.hpp"
+#include "scene/resolve.hpp"
 
 namespace ridgedem::scene {
 
@@ -91,8 +68,9 @@ struct RidgingScene {
   std::size_t n_beams = 0;
 };
 
-/// Validates the parameters (InputError naming the ridging.* key) and builds the scene into `sys` (which must
-/// be empty). Adds the force terms beams → coupling → contact to sys.terms.
-RidgingScene build_ridging(const RidgingParams& p, integrate::System& sys);
+/// Validates the parameters (InputError naming the case key), applies the value rules to a copy (contact.k_v <= 0
+/// and skin <= 0 = "auto", scene/resolve.hpp), builds the particles into `sys` (which must be empty) and adds the
+/// force terms beams → coupling → contact (scene/interactions.hpp). The rules applied are appended to `autos`.
+RidgingScene build_ridging(const RidgingParams& p, integrate::System& sys, std::vector<AutoValue>* autos = nullptr);
 
 }  // namespace ridgedem::scene

@@ -45,14 +45,10 @@ geometry::ConvexPolyhedron input_shape(const CaseSpec& spec, const BodySpec& b, 
   throw GeometryError("unknown shape kind");
 }
 
-/// The [[floe]] tables and the contact term of a non-ridging case (see the header).
-void build_floes_and_contact(const CaseSpec& spec, integrate::System& sys, BuiltScene& out) {
+/// The [[floe]] tables of a non-ridging case: particles into `sys`, beams into `lattice`, facts into `out`.
+void add_floes(const CaseSpec& spec, integrate::System& sys, Lattice& lattice, BuiltScene& out) {
   const Schema& schema = case_schema();
   sys.exposed_faces.resize(sys.state.size(), 0xFFFFFFFFu);
-  std::vector<bonds::Beam> beams;
-  std::vector<BeamFaces> faces;
-  double face_area_sum = 0.0;
-  std::size_t face_count = 0;
   for (std::size_t i = 0; i < spec.floes.size(); ++i) {
     const FloeCase& fc = spec.floes[i];
     BuiltFloe floe = add_floe(fc.floe, sys);
@@ -62,15 +58,13 @@ void build_floes_and_contact(const CaseSpec& spec, integrate::System& sys, Built
     FloeInfo info;
     info.name = fc.name;
     info.particles = floe.particles;
-    info.first_beam = beams.size();
+    info.first_beam = lattice.beams.size();
     info.n_beams = floe.beams.size();
     info.tessellation = floe.tessellation.stats;
     if (fc.floe.motion == Motion::kinematic)
       for (std::int32_t id : floe.particles) sys.set_kinematic_velocity(id, fc.floe.velocity, Vec3::Zero());
-    for (const auto& f : floe.tessellation.faces) face_area_sum += f.area;
-    face_count += floe.tessellation.faces.size();
-    beams.insert(beams.end(), floe.beams.begin(), floe.beams.end());
-    faces.insert(faces.end(), floe.beam_faces.begin(), floe.beam_faces.end());
+    const auto& t = fc.floe.tessellation;
+    lattice.add(floe, t.z_top - t.z_bottom, t.mean_size, schema.display_path("floe", i, ""));
     for (std::size_t k = 0; k < floe.particles.size(); ++k) {
       const std::int32_t id = floe.particles[k];
       BodyInfo b;
@@ -87,41 +81,6 @@ void build_floes_and_contact(const CaseSpec& spec, integrate::System& sys, Built
     out.floes.push_back(std::move(info));
   }
   sys.exposed_faces.resize(sys.state.size(), 0xFFFFFFFFu);
-  bonds::BeamSet* beam_set = nullptr;
-  std::unique_ptr<bonds::BeamSet> beam_term;
-  if (!spec.floes.empty()) {
-    beam_term = std::make_unique<bonds::BeamSet>(std::move(beams), sys.state, spec.floes.front().beam_options);
-    beam_set = beam_term.get();
-  }
-  // Contact: [contact] (implied with its defaults by [[floe]]).
-  contact::ContactParams cp = spec.contact ? spec.contact->params : contact::ContactParams{};
-  const double skin_ratio = spec.contact ? spec.contact->skin_ratio : 0.1;
-  double ref_length = 0.0;
-  if (!spec.floes.empty()) {
-    ref_length = spec.floes.front().floe.tessellation.mean_size;
-    if (!(cp.k_v > 0.0)) cp.k_v = spec.floes.front().floe.material.E / ref_length;  // model.md §4.3: k_V = E / d̄
-    if (!(cp.a_ref > 0.0) && face_count > 0) cp.a_ref = face_area_sum / static_cast<double>(face_count);
-    if (!(cp.a_ref > 0.0))  // single-cell floes: the section a cell of size d̄ would have (h d̄ / √3)
-      cp.a_ref = (spec.floes.front().floe.tessellation.z_top - spec.floes.front().floe.tessellation.z_bottom) *
-                 ref_length / std::sqrt(3.0);
-  } else {
-    ref_length = std::numeric_limits<double>::infinity();
-    for (std::size_t id = 0; id < sys.state.size(); ++id) {
-      const geometry::Aabb box = sys.shapes->body[sys.state.shape[id]].aabb();
-      ref_length = std::min(ref_length, (box.hi - box.lo).maxCoeff());
-    }
-  }
-  cp.skin = skin_ratio * ref_length;
-  auto contact_term = std::make_unique<contact::ContactModel>(*sys.shapes, cp);
-  out.interactions.contact = contact_term.get();
-  if (beam_set) {
-    auto coupling = std::make_unique<BondContactCoupling>(beam_set, contact_term.get(), std::move(faces));
-    out.interactions.beams = beam_set;
-    out.interactions.coupling = coupling.get();
-    sys.terms.push_back(std::move(beam_term));
-    sys.terms.push_back(std::move(coupling));
-  }
-  sys.terms.push_back(std::move(contact_term));
 }
 
 }  // namespace
@@ -165,9 +124,9 @@ BuiltScene build_scene(const CaseSpec& spec) {
     info.draft_estimate = spec.water.enabled ? b.density / spec.water.density * info.height : 0.0;
     out.bodies.push_back(info);
   }
-  if (!spec.floes.empty() || spec.contact) build_floes_and_contact(spec, sys, out);
+  std::vector<AutoValue> autos = spec.autos;
   if (spec.ridging) {
-    out.ridging = build_ridging(spec.ridging->params, sys);
+    out.ridging = build_ridging(spec.ridging->params, sys, &autos);
     const RidgingScene& rs = *out.ridging;
     out.interactions = {rs.beams, rs.coupling, rs.contact};
     for (std::size_t i = 0; i < sys.state.size(); ++i) {
@@ -184,8 +143,28 @@ BuiltScene build_scene(const CaseSpec& spec) {
       info.draft_estimate = spec.water.density > 0 ? rs.params.ice_density / spec.water.density * info.height : 0.0;
       out.bodies.push_back(info);
     }
+  } else if (!spec.floes.empty() || spec.contact) {
+    Lattice lattice;
+    add_floes(spec, sys, lattice, out);
+    std::optional<ContactSetup> cs;
+    if (spec.contact) cs = ContactSetup{spec.contact->params, spec.contact->skin_ratio, 0.0, {}};
+    const bonds::BeamSetOptions options = spec.floes.empty() ? bonds::BeamSetOptions{} : spec.floes.front().beam_options;
+    out.interactions = add_interactions(sys, std::move(lattice), options, std::move(cs), autos);
   }
+  // The time step: one rule (integrate::choose_step), on the estimate the Simulation will compute.
+  out.stable_step = integrate::initial_stable_step(sys);
+  out.dt = integrate::choose_step(out.stable_step, spec.run.dt, spec.run.dt_safety, spec.run.allow_unstable);
+  if (!spec.run.dt) autos.push_back({"run.dt", out.dt, rule::kDt});
+  out.provenance.defaulted = spec.values.defaulted;
+  out.provenance.autos = std::move(autos);
   return out;
+}
+
+integrate::SimulationParams simulation_params(const CaseSpec& spec, const BuiltScene& built) {
+  integrate::SimulationParams p = simulation_params(spec);
+  p.dt_auto = false;
+  p.dt = built.dt;
+  return p;
 }
 
 integrate::SimulationParams simulation_params(const CaseSpec& spec) {

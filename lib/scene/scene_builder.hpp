@@ -1,17 +1,7 @@
-// ridgedem/scene/scene_builder.hpp — CaseSpec -> integrate::System (bodies, shapes, environment).
-//
-// Each [[body]] becomes one particle. Its shape is built in the shape's own coordinates (box centred at the
-// origin; prism = polygon extruded over z ∈ [−t/2, t/2]; OBJ = file coordinates, via geometry/obj_import.hpp),
-// moved to its principal frame (exact polyhedral mass properties, geometry/mass_properties.hpp), and placed:
-//   world point = position + R(axis, angle) · (p − a),  a = centroid (anchor = "centroid") or 0 ("origin"),
-// so the particle has x = position + R (c − a), q = q(axis, angle) ⊗ q_principal, m = ρ V, J = ρ J_unit.
-// Velocities: free bodies start with v^0 = velocity, omega^0 = angular_velocity (whole-step values, the
-// Simulation shifts them to the half step); kinematic bodies keep them as their prescribed motion; fixed bodies
-// must have zero velocities.
-// Each [[floe]] becomes a tessellated, bonded floe (scene/floe_builder.hpp) after the bodies: its own frame is
-// placed by world = position + R(axis, angle) · p_own, with p_own.z measured from the waterline of the floe at
-// rest (case_spec.cpp). All floes share one BeamSet; contact covers every particle (bodies and cells) with the
-// [contact] parameters, "auto" k_V = E/d̄ of floe[0] and "auto" A_ref = the mean shared-face area of all floes.
+// ridgedem/scene/scene_builder.hpp — build_scene(): a resolved CaseSpec assembled into an integrate::System, by one
+// path for every scene kind: particles ([[body]] bodies then [[floe]] floes, or the ridging scene) → beams →
+// coupling → contact (scene/interactions.hpp) → the time step (stable-step estimate, no Simulation needed).
+// Body placement and floe frames: lib/MODEL.md §1.2 and §7.1.
 #pragma once
 #include <string>
 #include <vector>
@@ -19,6 +9,7 @@
 #include "integrate/simulation.hpp"
 #include "integrate/system.hpp"
 #include "scene/case_spec.hpp"
+#include "scene/interactions.hpp"
 #include "scene/ridging_setup.hpp"
 
 namespace ridgedem::scene {
@@ -41,15 +32,6 @@ struct FloeInfo {
   geometry::FloeTessellationStats tessellation;
 };
 
-/// Handles into the interaction terms of `system` (null when the case has none). A [ridging] case sets them to
-/// its own terms; a [[floe]] case adds beams → coupling → contact (in that order, like ridging) after the
-/// bodies' terms; a [[body]]-only case with [contact] adds only the contact term.
-struct Interactions {
-  bonds::BeamSet* beams = nullptr;
-  BondContactCoupling* coupling = nullptr;
-  contact::ContactModel* contact = nullptr;
-};
-
 struct BuiltScene {
   integrate::System system;
   std::vector<BodyInfo> bodies;
@@ -58,12 +40,18 @@ struct BuiltScene {
   /// Set for a [ridging] case: handles into `system` (its force terms stay where they are when the System is
   /// moved into a Simulation; call ridging->coupling->set_exposed_faces(&sim.system().exposed_faces) then).
   std::optional<RidgingScene> ridging;
+  integrate::StableStep stable_step;  ///< the estimate at the initial state (what the Simulation will compute)
+  double dt = 0.0;                    ///< the step used [s]: run.dt, or dt_safety × the estimate for "auto"
+  Provenance provenance;              ///< every default and every rule applied (value rules, A_ref, skin, dt)
 };
 
-/// Builds the system. Throws InputError (naming the body key) or GeometryError for bad shapes.
+/// Builds the system and resolves the lattice rules and dt. Throws InputError (naming the case key: a body key, or
+/// run.dt above the estimate) or GeometryError for bad shapes.
 BuiltScene build_scene(const CaseSpec& spec);
 
-/// Integrator parameters of the case ([run]).
+/// Integrator parameters of the case ([run]) with the step resolved by build_scene (preferred).
+integrate::SimulationParams simulation_params(const CaseSpec& spec, const BuiltScene& built);
+/// Integrator parameters of the case ([run]); "auto" is left to the Simulation (same rule, same bits).
 integrate::SimulationParams simulation_params(const CaseSpec& spec);
 
 }  // namespace ridgedem::scene

@@ -154,11 +154,9 @@ int check_lambda4(const CaseValues& ref, const CaseValues& scaled) {
 }
 
 double dt_crit(const scene::CaseSpec& spec) {
-  scene::BuiltScene b = scene::build_scene(spec);
-  integrate::SimulationParams sp = scene::simulation_params(spec);
-  sp.dt_auto = true;  // the estimate itself, whatever dt the case fixes
-  integrate::Simulation sim(std::move(b.system), sp);
-  return sim.stable_step().dt_crit;
+  scene::CaseSpec s = spec;
+  s.run.dt.reset();  // the estimate itself, whatever dt the case fixes
+  return scene::build_scene(s).stable_step.dt_crit;
 }
 
 }  // namespace
