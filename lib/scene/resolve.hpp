@@ -37,8 +37,8 @@ namespace rule {
 inline constexpr const char* kFloeCellSize = "cell_size = 1.5 thickness [P Table 2]";
 inline constexpr const char* kTauF = "tau_f = sigma_f [P Table 2]";
 inline constexpr const char* kGf = "G_f = sigma_f^2 d / E (MODEL.md 3.5 option B)";
-inline constexpr const char* kKv = "k_V = E / d of floe[0] (MODEL.md 4.3)";
-inline constexpr const char* kSkin = "skin = skin_ratio x d of floe[0]";
+inline constexpr const char* kKv = "k_V = E / d (MODEL.md 4.3; d of floe[0] in a [[floe]] case)";
+inline constexpr const char* kSkin = "skin = skin_ratio x d";
 inline constexpr const char* kSkinBodies = "skin = skin_ratio x the smallest body's largest AABB extent";
 inline constexpr const char* kAref = "A_ref = mean shared-face area of the floes (MODEL.md 4.3)";
 inline constexpr const char* kDt = "dt = dt_safety x dt_crit (stable-step estimate, MODEL.md 6)";
