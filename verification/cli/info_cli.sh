@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# Claim: `ridgedem info CASE` never overflows a count (run.duration = 1e300 prints a finite, positive number of
+# steps and rows, never a negative one); a directory given as the case is refused in one line saying it is a
+# directory (exit 1); `info CASE --json` prints exactly one JSON object with particles, beams, dt, dt_origin,
+# steps, duration, threads and cost_core_seconds, and its dt is the step the text output reports.
+# Usage: info_cli.sh RIDGEDEM_EXE SOURCE_DIR
+set -u
+exe="$1"; src="$2"
+case_file="$src/cases/floating-block/case.toml"
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+fail=0; n=0
+ok() { n=$((n+1)); }
+bad() { echo "FAIL: $*"; fail=1; }
+
+"$exe" info "$case_file" --set run.duration=1e300 > "$tmp/info" 2> "$tmp/err" && ok || bad "info with duration 1e300: $(cat "$tmp/err")"
+grep -q -- '-[0-9]\{6,\}' "$tmp/info" && bad "a negative count: $(grep -- '-[0-9]\{6,\}' "$tmp/info")" || ok
+grep -q '^expected cost: 1\.000e+303 steps' "$tmp/info" && ok || bad "steps for 1e300 s at dt = 1e-3: $(grep 'expected cost' "$tmp/info")"
+grep -q '^output: 1\.000e+302 series rows' "$tmp/info" && ok || bad "rows for 1e300 s: $(grep '^output' "$tmp/info")"
+
+"$exe" info "$src/cases/floating-block" > /dev/null 2> "$tmp/err"; rc=$?
+[ "$rc" = 1 ] && ok || bad "info DIR exited $rc, expected 1"
+[ "$(grep -c '' "$tmp/err")" -le 1 ] && ok || bad "info DIR printed more than one line: $(cat "$tmp/err")"
+grep -q 'is a directory' "$tmp/err" && ok || bad "info DIR does not say it is a directory: $(cat "$tmp/err")"
+
+"$exe" info "$case_file" --json > "$tmp/json" 2> "$tmp/err" && ok || bad "info --json: $(cat "$tmp/err")"
+[ "$(grep -c '' "$tmp/json")" = 1 ] && ok || bad "info --json printed more than one line"
+for k in particles beams dt dt_origin steps duration threads cost_core_seconds; do
+  grep -q "\"$k\": " "$tmp/json" && ok || bad "info --json lacks $k: $(cat "$tmp/json")"
+done
+if command -v python3 > /dev/null; then
+  python3 -c 'import json,sys; o=json.load(open(sys.argv[1])); assert o["particles"] == 1 and o["dt"] == 1e-3 and o["dt_origin"] == "user" and o["steps"] == 5000' "$tmp/json" \
+    && ok || bad "info --json is not the expected JSON object: $(cat "$tmp/json")"
+fi
+"$exe" info "$case_file" --json --set run.dt=auto > "$tmp/json" 2>&1 && ok || bad "info --json with dt auto"
+grep -q '"dt_origin": "auto: ' "$tmp/json" && ok || bad "dt_origin of an auto step: $(cat "$tmp/json")"
+"$exe" info "$case_file" --set run.dt=auto > "$tmp/info" 2>&1
+dt_text=$(sed -n 's/^time step dt = \([^ ]*\) s.*/\1/p' "$tmp/info")
+dt_json=$(sed -n 's/.*"dt": \([^,]*\),.*/\1/p' "$tmp/json")
+awk -v a="$dt_text" -v b="$dt_json" 'BEGIN { exit !(a > 0 && (a - b) * (a - b) <= 1e-12 * b * b) }' && ok \
+  || bad "text dt $dt_text and JSON dt $dt_json differ"  # the text prints 6 significant digits
+"$exe" info --json > /dev/null 2>&1; rc=$?
+[ "$rc" = 2 ] && ok || bad "info --json without a case exited $rc, expected 2"
+
+[ $fail = 0 ] && echo "info_cli: $n passed, 0 failed"
+exit $fail
