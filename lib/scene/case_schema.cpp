@@ -8,7 +8,10 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "contact/contact_params.hpp"
 #include "core/error.hpp"
+#include "integrate/simulation.hpp"
+#include "scene/ridging_setup.hpp"
 
 namespace ridgedem::scene {
 
@@ -471,11 +474,12 @@ KeyDef vec3(std::string sec, std::string name, std::vector<double> def, std::str
 
 /// The Lloyd iteration keys of a tessellated floe, shared by [ridging] and [[floe]].
 void add_lloyd_keys(std::vector<KeyDef>& k, const std::string& sec) {
-  KeyDef lt = number(sec, "lloyd_tol", 1e-3, "", kNone, "Lloyd stops when the RMS generator move < this × cell size");
+  const RidgingParams lib;  // the library's defaults (one literal each, in ridging_setup.hpp)
+  KeyDef lt = number(sec, "lloyd_tol", lib.lloyd_tol, "", kNone, "Lloyd stops when the RMS generator move < this × cell size");
   k.push_back(positive(lt));
-  KeyDef li = typed(ValueType::integer, sec, "lloyd_max_iter", std::int64_t{200}, "cap on Lloyd iterations");
+  KeyDef li = typed(ValueType::integer, sec, "lloyd_max_iter", std::int64_t{lib.lloyd_max_iter}, "cap on Lloyd iterations");
   k.push_back(unscaled(positive(li)));
-  KeyDef lr = number(sec, "lloyd_relaxation", 1.8, "", kNone,
+  KeyDef lr = number(sec, "lloyd_relaxation", lib.lloyd_relaxation, "", kNone,
                      "over-relaxation ω of the Lloyd moves z += ω (c − z) (1 = plain Lloyd, which needs more than 200 "
                      "iterations on lab-scale floes); a step that does not lower the CVT energy is redone plainly");
   lr.min = 1.0;
@@ -512,11 +516,12 @@ void add_material_keys(std::vector<KeyDef>& k, const std::string& sec) {
     k.push_back(positive(gf));
     KeyDef z = number(sec, "damping_ratio", 0.75, "", kNone, "beam damping ratio ζ of the two-particle axial mode [P Table 2]");
     k.push_back(nonneg(z));
-    k.push_back(unscaled(typed(ValueType::string, sec, "damping", std::string("stiffness_proportional"),
+    const bonds::BeamSetOptions lib;  // the library's model defaults (beam_set.hpp)
+    k.push_back(unscaled(typed(ValueType::string, sec, "damping", lib.damping,
                                "beam damping model (registry key in bonds/)")));
-    k.push_back(unscaled(typed(ValueType::string, sec, "criterion", std::string("schreyer_parabola"),
+    k.push_back(unscaled(typed(ValueType::string, sec, "criterion", lib.criterion,
                                "beam failure criterion (registry key in bonds/)")));
-    k.push_back(unscaled(typed(ValueType::string, sec, "softening", std::string("linear_cohesive"),
+    k.push_back(unscaled(typed(ValueType::string, sec, "softening", lib.softening,
                                "cohesive softening law (registry key in bonds/)")));
   }
 
@@ -571,7 +576,7 @@ Schema make_schema() {
     dt.type = ValueType::number_or_keyword;
     dt.allowed = {"auto"};
     k.push_back(positive(dt));
-    KeyDef sf = number("run", "dt_safety", 0.8, "", kNone,
+    KeyDef sf = number("run", "dt_safety", integrate::SimulationParams{}.dt_safety, "", kNone,
                        "fraction of the stable-step estimate used by dt = \"auto\" (the beam estimate is a lattice "
                        "bound at 0.53–0.58 of the measured limit on tessellated floes, so 0.8 runs at ≈ 0.45 of it)");
     sf.min = 0.0;
@@ -754,7 +759,7 @@ Schema make_schema() {
     tm.allowed = {"none"};
     k.push_back(positive(tm));
     req_len("rigid_length", "horizontal extent of the rigid floe from its top front corner (≥ 2× the keel width) [I]");
-    KeyDef sl = number("ridging", "rigid_slope", 30.0, "deg", kNone,
+    KeyDef sl = number("ridging", "rigid_slope", RidgingParams{}.rigid_slope_deg, "deg", kNone,
                        "slope of the rigid floe's even front edge from the horizontal, running down and away [P §2.2.1]");
     sl.min = 0.0;
     sl.min_exclusive = true;
@@ -788,7 +793,8 @@ Schema make_schema() {
     constexpr Dim kStress{1, -1, -2};
     constexpr Dim kVolStiffness{1, -2, -2};
     constexpr Dim kArea{0, 2, 0};
-    KeyDef law = typed(ValueType::string, "contact", "law", std::string("volume_potential"),
+    const contact::ContactParams lib;  // the library's defaults (contact_params.hpp)
+    KeyDef law = typed(ValueType::string, "contact", "law", lib.law,
                        "elastic force law: volume_potential (energy conserving) or volume_linear (Hopkins/Yade type)");
     law.allowed = {"volume_potential", "volume_linear"};
     k.push_back(unscaled(law));
@@ -808,9 +814,9 @@ Schema make_schema() {
     k.push_back(nonneg(sp));
     KeyDef mu = number("contact", "friction", 0.6, "", kNone, "ice–ice Coulomb friction μ [P Table 2]");
     k.push_back(nonneg(mu));
-    KeyDef at = number("contact", "tangential_ratio", 0.5, "", kNone, "tangential / normal contact stiffness (model.md §4.3)");
+    KeyDef at = number("contact", "tangential_ratio", lib.tangential_ratio, "", kNone, "tangential / normal contact stiffness (model.md §4.3)");
     k.push_back(nonneg(at));
-    KeyDef tq = typed(ValueType::string, "contact", "torque", std::string("exact"),
+    KeyDef tq = typed(ValueType::string, "contact", "torque", lib.torque,
                       "elastic torque: exact derivative of the potential, or the paper's centroid lever arm");
     tq.allowed = {"exact", "centroid"};
     k.push_back(unscaled(tq));

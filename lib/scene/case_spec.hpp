@@ -15,14 +15,15 @@
 
 namespace ridgedem::scene {
 
+// Every field is filled from the schema-resolved values: defaults live in the schema (case_schema.cpp) only.
 struct CaseInfo {
   std::string name, description, set;
-  double lambda = 1.0;
+  double lambda = 0.0;
 };
 
 struct RunSpec {
   std::optional<double> dt;  ///< [s]; nullopt = "auto"
-  double dt_safety = 0.8;
+  double dt_safety = 0.0;
   bool allow_unstable = false;
   double duration = 0.0;     ///< [s]
   std::uint64_t seed = 0;
@@ -30,15 +31,15 @@ struct RunSpec {
 };
 
 struct WaterSpec {
-  bool enabled = true;
-  double density = 1000.0;          ///< [kg m^-3]
+  bool enabled = false;
+  double density = 0.0;             ///< [kg m^-3]
   double level = 0.0;               ///< [m]
-  double drag_coefficient = 1.0;
+  double drag_coefficient = 0.0;
 };
 
 struct GravitySpec {
-  double g = 9.81;                  ///< [m s^-2]
-  Vec3 direction{0.0, 0.0, -1.0};   ///< unit vector
+  double g = 0.0;                   ///< [m s^-2]
+  Vec3 direction = Vec3::Zero();    ///< unit vector
   Vec3 vector() const { return g * direction; }
 };
 
@@ -57,18 +58,18 @@ struct BodySpec {
   Quat orientation = Quat::Identity();  ///< from orientation_axis / orientation_angle
   Vec3 velocity = Vec3::Zero();     ///< [m s^-1]
   Vec3 angular_velocity = Vec3::Zero();  ///< [rad s^-1], world frame
-  double density = 930.0;           ///< [kg m^-3]
+  double density = 0.0;             ///< [kg m^-3]
   Motion motion = Motion::free;
 };
 
 struct OutputSpec {
-  double series_interval = 0.01;    ///< [s]; 0 = every step
-  double snapshot_interval = 0.1;   ///< [s]; 0 = first and last only
+  double series_interval = 0.0;     ///< [s]; 0 = every step
+  double snapshot_interval = 0.0;   ///< [s]; 0 = first and last only
   std::int64_t checkpoint_every = 0;        ///< [steps]; 0 = off
-  double checkpoint_wall_interval = 1800.0; ///< wall-clock [s]; 0 = off
+  double checkpoint_wall_interval = 0.0;    ///< wall-clock [s]; 0 = off
   std::string checkpoint_file;      ///< "" = default next to the result
-  bool xdmf = true;
-  bool vertices = true;
+  bool xdmf = false;
+  bool vertices = false;
 };
 
 /// The [ridging] + [ice] + [contact] sections, resolved ("auto" values computed).
@@ -85,12 +86,11 @@ struct FloeCase {
   bonds::BeamSetOptions beam_options;///< damping model + ratio, criterion, softening (equal across floes)
 };
 
-/// [contact] for a case without [ridging] ([[floe]] and/or [[body]]). Zero k_v / a_ref = "auto" (derived from
-/// the floes at build time); the Verlet skin is skin_ratio × the reference length (floe[0]'s cell size, or the
-/// smallest body's largest AABB extent).
+/// [contact] for a case without [ridging] ([[floe]] and/or [[body]]). k_v, skin: resolve() (with floes) or the
+/// lattice rules of build_scene; a_ref = 0: "auto" (scene/resolve.hpp).
 struct ContactCase {
   contact::ContactParams params;
-  double skin_ratio = 0.1;
+  double skin_ratio = 0.0;
 };
 
 struct CaseSpec {

@@ -2,7 +2,8 @@
 # Claim: `ridgedem info CASE` never overflows a count (run.duration = 1e300 prints a finite, positive number of
 # steps and rows, never a negative one); a directory given as the case is refused in one line saying it is a
 # directory (exit 1); `info CASE --json` prints exactly one JSON object with particles, beams, dt, dt_origin,
-# steps, duration, threads and cost_core_seconds, and its dt is the step the text output reports.
+# steps, duration, threads and cost_core_seconds, and its dt is the step the text output reports; the key tables
+# of cases/README.md are `ridgedem schema --markdown` verbatim.
 # Usage: info_cli.sh RIDGEDEM_EXE SOURCE_DIR
 set -u
 exe="$1"; src="$2"
@@ -40,6 +41,11 @@ awk -v a="$dt_text" -v b="$dt_json" 'BEGIN { exit !(a > 0 && (a - b) * (a - b) <
   || bad "text dt $dt_text and JSON dt $dt_json differ"  # the text prints 6 significant digits
 "$exe" info --json > /dev/null 2>&1; rc=$?
 [ "$rc" = 2 ] && ok || bad "info --json without a case exited $rc, expected 2"
+
+# cases/README.md's key tables are the generated truth: everything after its "## Keys" heading.
+"$exe" schema --markdown > "$tmp/schema.md"
+sed -n '/^## Keys$/,$p' "$src/cases/README.md" | tail -n +3 | diff -q - "$tmp/schema.md" > /dev/null && ok \
+  || bad "cases/README.md's key tables differ from \`ridgedem schema --markdown\` (regenerate them)"
 
 [ $fail = 0 ] && echo "info_cli: $n passed, 0 failed"
 exit $fail
