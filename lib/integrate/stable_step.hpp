@@ -1,17 +1,7 @@
-// ridgedem/integrate/stable_step.hpp — the stable time step of explicit central differences.
-//
-// Estimate: every force term reports its most restrictive mode (omega, zeta) (core/force_term.hpp); the
-// central-difference limit of a damped mode with damping evaluated at the lagged velocity is
-//   dt_crit = (2/omega) (sqrt(1 + zeta^2) − zeta)
-// (Belytschko, Liu & Moran 2000, Nonlinear Finite Elements, §6.2; the amplification matrix of
-// v^{n+½} = v^{n−½} + dt(−omega² x^n − 2 zeta omega v^{n−½}), x^{n+1} = x^n + dt v^{n+½} has spectral radius 1
-// exactly there). The estimate is the minimum over all terms (buoyancy contributes each body's heave mode).
-//
-// Measurement (verification): the force function is linearised by central finite differences about a state
-// (K = −∂F/∂q, C = −∂F/∂q̇ over the 6 rigid-body dofs of each free particle, rotations as small world-frame
-// rotation vectors, generalised mass diag(m, R J Rᵀ)); omega_max² is the largest eigenvalue of M⁻¹K by power
-// iteration, and dt_crit is found by bisection on the spectral radius of the linearised step operator
-//   [x; dt v]^{n+1} = A(dt) [x; dt v]^n  (dense eigenvalues; small systems only).
+// ridgedem/integrate/stable_step.hpp — the stable step of explicit central differences: each force term's most
+// restrictive mode (omega, zeta) gives dt_crit = (2/omega)(sqrt(1 + zeta^2) - zeta) (Belytschko et al. 2000 §6.2);
+// the estimate is their minimum. measure_stable_step() linearises the forces and bisects on the spectral radius of
+// the step operator (verification, small systems). lib/MODEL.md §6.
 #pragma once
 #include <functional>
 #include <limits>

@@ -1,10 +1,6 @@
-// ridgedem/io/case_reader.hpp — TOML case files -> scene::CaseSpec, through the case schema.
-//
-// The only code that knows the case-file format (toml++ stays inside io/). Every key is checked against
-// scene::case_schema(): unknown sections and keys (with a "did you mean" hint), wrong types, out-of-range
-// values, words not allowed and missing required keys are refused with an InputError naming the key path
-// ("body[1].density"), the offending value and what was expected. Overrides "--set section.key=value" are
-// applied to the parsed file before validation, so they pass the same checks.
+// ridgedem/io/case_reader.hpp — TOML case files -> scene::CaseSpec through scene::case_schema() (toml++ stays in
+// io/): every error names the key path ("body[1].density"), the value and what was expected; --set overrides are
+// applied before validation. The resolved case text, with each value's origin on request.
 #pragma once
 #include <string>
 #include <vector>

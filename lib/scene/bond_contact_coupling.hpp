@@ -1,12 +1,6 @@
-// ridgedem/scene/bond_contact_coupling.hpp — hands broken and softening bonds over to contact and drag.
-//
-// A ForceTerm placed between the beams and the contacts in System::terms (it adds no force). After the beams
-// have been evaluated at t^n it reads the new bond events (bonds/beam_set.hpp):
-//   * softening onset: the pair becomes a contact candidate (model.md §1.2 item 7: a softening beam no longer
-//     carries full compression, so contact must take over) — the broad phase is invalidated so that its next
-//     update, in the contact term of this same step, includes the pair (the exclusion predicate asks the beams);
-//   * broken: the two lateral faces the beam joined become exposed to the water (drag on rubble).
-// Deterministic: events are appended in beam order within a step.
+// ridgedem/scene/bond_contact_coupling.hpp — hands softening and broken bonds over to contact and drag: a
+// ForceTerm between the beams and the contacts (no force) that makes a softening pair a contact candidate and
+// exposes a broken beam's faces to the water (lib/MODEL.md §1.2 item 7). Events in beam order: deterministic.
 #pragma once
 #include <cstdint>
 #include <vector>

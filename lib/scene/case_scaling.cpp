@@ -86,6 +86,11 @@ std::vector<std::string> resolve_derived_defaults(CaseValues& values) {
 ScaledCase scale_case(const CaseValues& input, const Schema& schema, double lambda) {
   if (!(lambda > 0.0) || !std::isfinite(lambda))
     throw InputError("--lambda", format_number(lambda), "expected a positive number");
+  for (std::size_t i = 0; i < input.count("body"); ++i)
+    if (input.has("body", "shape", i) && input.string("body", "shape", i) == "obj")
+      throw InputError(schema.display_path("body", i, "shape"), "\"obj\"",
+                       "cannot be scaled (the vertices in the OBJ file are not scaled); scale the OBJ file "
+                       "and the case by hand");
   ScaledCase out;
   out.values = input;
   out.notes = resolve_derived_defaults(out.values);
@@ -94,11 +99,6 @@ ScaledCase scale_case(const CaseValues& input, const Schema& schema, double lamb
       for (auto& [name, value] : tables[ti]) {
         const KeyDef* k = schema.key(sec, name);
         if (!k) throw InputError(schema.display_path(sec, ti, name), format_value(value), "unknown key");
-        if (sec == "body" && name == "shape" && std::holds_alternative<std::string>(value) &&
-            std::get<std::string>(value) == "obj")
-          throw InputError(schema.display_path(sec, ti, name), "\"obj\"",
-                           "cannot be scaled (the vertices in the OBJ file are not scaled); scale the OBJ file "
-                           "and the case by hand");
         const double e = k->scale_exponent();
         if (auto* word = std::get_if<std::string>(&value); word && k->type == ValueType::number_or_keyword) {
           if (!rule_for(k->path(), *word))

@@ -510,7 +510,7 @@ void add_material_keys(std::vector<KeyDef>& k, const std::string& sec) {
     k.push_back(positive(tf));
     KeyDef gf = number(sec, "G_f", std::string("auto"), "J m^-2", kFractureEnergy,
                        "fracture energy (total dissipated per unit beam section area); \"auto\" = sigma_f² d̄ / E "
-                       "(model.md §3.5 option B: w_c = u_0 at the mean beam length d̄), which scales as λ²");
+                       "(MODEL.md §3.5 option B: w_c = u_0 at the mean beam length d̄), which scales as λ²");
     gf.type = ValueType::number_or_keyword;
     gf.allowed = {"auto"};
     k.push_back(positive(gf));
@@ -525,13 +525,14 @@ void add_material_keys(std::vector<KeyDef>& k, const std::string& sec) {
                                "cohesive softening law (registry key in bonds/)")));
   }
 
-Schema make_schema() {
-  std::vector<SectionDef> sections = {
+/// The sections, in the order of the resolved case text.
+std::vector<SectionDef> schema_sections() {
+  return {
       {"case", false, 0, "What the case is: labels copied into the result's /meta."},
       {"run", false, 0, "Time stepping: step, duration, reproducibility."},
       {"water", false, 0,
        "Still water with a flat surface at z = level: buoyancy (clip at the surface) and quadratic face drag "
-       "(model.md §5)."},
+       "(MODEL.md §5)."},
       {"gravity", false, 0, "Uniform gravity g·direction acting at every centroid."},
       {"body", true, 0,
        "One rigid convex body per table. Its mass and inertia follow from the shape and density (exact polyhedral "
@@ -543,23 +544,24 @@ Schema make_schema() {
        "Needs [ice]; [contact] is optional (defaults). A case has [ridging] or at least one [[body]].",
        true},
       {"ice", false, 0, "Material of the deformable ice: density, elasticity, strength, fracture energy, beam models "
-                        "(bonds/, model.md §2–3).", true},
+                        "(bonds/, MODEL.md §2–3).", true},
       {"floe", true, 0,
-       "One deformable ice floe per table (scene/floe_builder.hpp, model.md §1.2, §2): the rectangle x ∈ [0, "
+       "One deformable ice floe per table (scene/floe_builder.hpp, MODEL.md §1.2, §2): the rectangle x ∈ [0, "
        "length], y ∈ [0, width] of the floe's own frame, cut into CVT Voronoi prisms of the given thickness and "
        "joined across every shared face by a co-rotational Timoshenko beam of the floe's ice material. The frame's "
        "origin is the rear-left corner AT THE WATERLINE of a floe floating at rest (bottom at −ρ_i/ρ_w·thickness; at "
        "the bottom when water.enabled = false), placed at `position` and turned by the axis-angle orientation about "
        "it. All floes share one beam set, so their beam models (damping, criterion, softening, damping_ratio) must "
        "agree. Floes and [[body]] bodies touch through [contact]."},
-      {"contact", false, 0, "Polyhedral contact (contact/, model.md §4): force law, stiffness, damping, plastic "
+      {"contact", false, 0, "Polyhedral contact (contact/, MODEL.md §4): force law, stiffness, damping, plastic "
                             "limit, friction. Used with [ridging] or [[floe]] (present with its defaults when "
                             "omitted), or with [[body]] bodies alone when given.", true,
        {"ridging", "floe"}},
   };
+}
 
-  std::vector<KeyDef> k;
-  // [case]
+/// The keys of [case].
+void case_keys(std::vector<KeyDef>& k) {
   k.push_back(unscaled(typed(ValueType::string, "case", "name", std::string(""), "case name; empty = the case file's folder name")));
   k.push_back(unscaled(typed(ValueType::string, "case", "description", std::string(""), "free text")));
   k.push_back(unscaled(typed(ValueType::string, "case", "set", std::string(""), "parameter-set label, e.g. \"S1\"")));
@@ -568,8 +570,10 @@ Schema make_schema() {
                       "Cauchy–Froude scale factor this case represents (label only; 1 = not scaled)");
     k.push_back(unscaled(positive(l)));
   }
+}
 
-  // [run]
+/// The keys of [run].
+void run_keys(std::vector<KeyDef>& k) {
   {
     KeyDef dt = number("run", "dt", std::string("auto"), "s", kTime,
                        "time step; \"auto\" = dt_safety × the stable-step estimate");
@@ -595,8 +599,10 @@ Schema make_schema() {
     th.max = 4096;
     k.push_back(unscaled(nonneg(th)));
   }
+}
 
-  // [water]
+/// The keys of [water].
+void water_keys(std::vector<KeyDef>& k) {
   k.push_back(typed(ValueType::boolean, "water", "enabled", true, "false = no water (no buoyancy, no drag)"));
   {
     KeyDef rho = number("water", "density", 1000.0, "kg m^-3", kDensity, "water density ρ_w [P Table 2]");
@@ -605,16 +611,20 @@ Schema make_schema() {
     KeyDef cd = number("water", "drag_coefficient", 1.0, "", kNone, "quadratic drag coefficient C_d [P Table 2]");
     k.push_back(nonneg(cd));
   }
+}
 
-  // [gravity]
+/// The keys of [gravity].
+void gravity_keys(std::vector<KeyDef>& k) {
   {
     KeyDef g = number("gravity", "g", 9.81, "m s^-2", kAcceleration, "magnitude of gravity [P Table 2]");
     k.push_back(nonneg(g));
     k.push_back(vec3("gravity", "direction", {0.0, 0.0, -1.0}, "", kNone,
                      "direction of gravity (normalised; must be non-zero); the water surface stays normal to z"));
   }
+}
 
-  // [[body]]
+/// The keys of [[body]].
+void body_keys(std::vector<KeyDef>& k) {
   {
     k.push_back(unscaled(typed(ValueType::string, "body", "name", std::string(""), "label used in messages")));
     KeyDef shape = typed(ValueType::string, "body", "shape", Value{}, "shape kind");
@@ -662,8 +672,10 @@ Schema make_schema() {
     motion.allowed = {"free", "fixed", "kinematic"};
     k.push_back(unscaled(motion));
   }
+}
 
-  // [[floe]]
+/// The keys of [[floe]].
+void floe_keys(std::vector<KeyDef>& k) {
   {
     auto len = [&](const char* name, const char* doc) {
       KeyDef d = number("floe", name, Value{}, "m", kLength, doc);
@@ -704,8 +716,10 @@ Schema make_schema() {
     k.push_back(unscaled(motion));
     add_material_keys(k, "floe");
   }
+}
 
-  // [output]
+/// The keys of [output].
+void output_keys(std::vector<KeyDef>& k) {
   {
     KeyDef si = number("output", "series_interval", 0.01, "s", kTime,
                        "interval of the scalar series (energies, counts); 0 = every step");
@@ -727,8 +741,10 @@ Schema make_schema() {
     k.push_back(typed(ValueType::boolean, "output", "vertices", true,
                       "store world vertex positions in every snapshot (needed by the XDMF file)"));
   }
+}
 
-  // [ridging]
+/// The keys of [ridging].
+void ridging_keys(std::vector<KeyDef>& k) {
   {
     auto req_len = [&](const char* name, const char* doc) {
       KeyDef d = number("ridging", name, Value{}, "m", kLength, doc);
@@ -782,13 +798,17 @@ Schema make_schema() {
                        "pushed distances δ at which ridge profiles are recorded (/profiles); D and W are in /series always");
     pd.type = ValueType::vector;
     k.push_back(nonneg(pd));
-    ratio("ridging", "profile_bin_ratio", 0.5, "profile bin width and line half-width / cell size (model.md §7.3)");
+    ratio("ridging", "profile_bin_ratio", 0.5, "profile bin width and line half-width / cell size (MODEL.md §7.3)");
   }
+}
 
-  // [ice]
+/// The keys of [ice].
+void ice_keys(std::vector<KeyDef>& k) {
   add_material_keys(k, "ice");
+}
 
-  // [contact]
+/// The keys of [contact].
+void contact_keys(std::vector<KeyDef>& k) {
   {
     constexpr Dim kStress{1, -1, -2};
     constexpr Dim kVolStiffness{1, -2, -2};
@@ -799,7 +819,7 @@ Schema make_schema() {
     law.allowed = {"volume_potential", "volume_linear"};
     k.push_back(unscaled(law));
     KeyDef kv = number("contact", "stiffness", std::string("auto"), "N m^-3", kVolStiffness,
-                       "volumetric stiffness k_V; \"auto\" = E / d̄ (model.md §4.3)");
+                       "volumetric stiffness k_V; \"auto\" = E / d̄ (MODEL.md §4.3)");
     kv.type = ValueType::number_or_keyword;
     kv.allowed = {"auto"};
     k.push_back(positive(kv));
@@ -808,13 +828,13 @@ Schema make_schema() {
     ar.type = ValueType::number_or_keyword;
     ar.allowed = {"auto"};
     k.push_back(positive(ar));
-    KeyDef z = number("contact", "damping_ratio", 0.3, "", kNone, "contact damping ratio ζ_c (not in the paper; model.md §4.3)");
+    KeyDef z = number("contact", "damping_ratio", 0.3, "", kNone, "contact damping ratio ζ_c (not in the paper; MODEL.md §4.3)");
     k.push_back(nonneg(z));
     KeyDef sp = number("contact", "plastic_limit", 40e3, "Pa", kStress, "plastic limit σ_p on the contact area [P Table 2]");
     k.push_back(nonneg(sp));
     KeyDef mu = number("contact", "friction", 0.6, "", kNone, "ice–ice Coulomb friction μ [P Table 2]");
     k.push_back(nonneg(mu));
-    KeyDef at = number("contact", "tangential_ratio", lib.tangential_ratio, "", kNone, "tangential / normal contact stiffness (model.md §4.3)");
+    KeyDef at = number("contact", "tangential_ratio", lib.tangential_ratio, "", kNone, "tangential / normal contact stiffness (MODEL.md §4.3)");
     k.push_back(nonneg(at));
     KeyDef tq = typed(ValueType::string, "contact", "torque", lib.torque,
                       "elastic torque: exact derivative of the potential, or the paper's centroid lever arm");
@@ -823,7 +843,21 @@ Schema make_schema() {
     KeyDef sk = number("contact", "skin_ratio", 0.1, "", kNone, "Verlet skin of the broad phase / cell size");
     k.push_back(positive(sk));
   }
-  return Schema(std::move(sections), std::move(k));
+}
+
+Schema make_schema() {
+  std::vector<KeyDef> k;
+  case_keys(k);
+  run_keys(k);
+  water_keys(k);
+  gravity_keys(k);
+  body_keys(k);
+  floe_keys(k);
+  output_keys(k);
+  ridging_keys(k);
+  ice_keys(k);
+  contact_keys(k);
+  return Schema(schema_sections(), std::move(k));
 }
 }  // namespace
 

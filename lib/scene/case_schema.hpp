@@ -1,20 +1,7 @@
-// ridgedem/scene/case_schema.hpp — the case-file schema as data, and its generic validation.
-//
-// Every key of a case file is one KeyDef: its section, name, type, default (or "required"), range, allowed
-// words, unit, physical dimension (exponents of M, L, T) and a doc string. Sections are plain ([run]) or
-// arrays of tables ([[body]]). The reader in io/ turns the file into CaseValues (generic, format-free values)
-// using only this table; resolve() then checks ranges, allowed words and required keys and fills defaults.
-// A new section or key ([[floe]], [contact], [ridging], materials) is a new entry in case_schema.cpp, not new
-// parsing code.
-//
-// Dimensions: a quantity of dimension M^a L^b T^c scales under Cauchy–Froude similarity with length factor λ
-// (densities and g unchanged, model.md §7.4) by λ^(3a + b + c/2); KeyDef::scale_exponent() returns that
-// exponent. Keys that are not physical quantities (counts, seeds, wall-clock intervals, file names) have
-// `scaled = false`.
-//
-// Conditional keys: a key with `when` set applies only when another key of the same table has the given
-// value (e.g. body.size only when body.shape = "box"). Then it is required (if it has no default) and
-// elsewhere refused, so a stray key is never silently ignored.
+// ridgedem/scene/case_schema.hpp — the case-file schema as data (one KeyDef per key: type, default, range, words,
+// unit, dimension M^a L^b T^c with its Cauchy–Froude exponent 3a + b + c/2, doc) and its generic validation:
+// resolve() refuses unknown, ill-typed, out-of-range, missing and inapplicable (`when`) keys and fills defaults.
+// The only place defaults live; `ridgedem schema --markdown` prints it. Scaling: lib/MODEL.md §7.4.
 #pragma once
 #include <cstdint>
 #include <map>

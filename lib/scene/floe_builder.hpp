@@ -1,11 +1,6 @@
-// ridgedem/scene/floe_builder.hpp — a deformable ice floe as particles and beams (model.md §1.2, §2.1).
-//
-// The floe is tessellated (geometry/floe_tessellation.hpp), each Voronoi prism becomes one particle (exact mass
-// properties, body frame = principal frame), and every pair of cells sharing a lateral face gets one beam
-// (bonds/beam.hpp) whose section is the shared face b × h. Lateral faces shared with a bonded neighbour are
-// interior: they are masked out of the drag (hydro/drag.hpp) until the beam breaks (BondContactCoupling).
-// Every dimensional number comes from FloeSpec; nothing here knows a scenario. A y-periodic tessellation
-// (tessellation.periodic_y) gives beams across the seam to the image of the neighbour at y ± W (bonds/beam.hpp).
+// ridgedem/scene/floe_builder.hpp — a deformable ice floe as particles and beams (lib/MODEL.md §1.2, §2.1): CVT
+// prisms become particles, every shared lateral face a beam of section b × h, masked out of the drag until it breaks.
+// A y-periodic tessellation gives beams to the neighbour's image at y ± W. Knows no scenario.
 #pragma once
 #include <cstdint>
 #include <vector>
