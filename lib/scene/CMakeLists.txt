@@ -1,3 +1,3 @@
-# scene: the case schema and plain-data CaseSpec, the scene builder (CaseSpec -> integrate::System), floes as
-# particles + beams, and the ridging set-up with its measurements.
+# scene: the case schema and CaseSpec, resolve() (every default and "auto" once, with its origin), build_scene (one
+# assembly path: particles -> beams -> coupling -> contact -> dt), floes, the ridging set-up, scaling, the ridge probe.
 ridgedem_module(scene DEPS core geometry hydro integrate bonds contact)

@@ -6,7 +6,7 @@
 // those values are the bits the built scene uses (k_V, A_ref, skin, G_f, dt); without provenance the text is
 // unchanged (plain units); (3) errors raised while building name the key the user wrote (ridging.
 // pusher_strip_ratio, ice.density, ice.G_f, floe[0].G_f, contact.stiffness), never an internal field
-// (contact.k_v, linear_cohesive.G_f, ridging.pusher_strip); (4) a directory given as the case file is refused
+// (contact.k_v, linear_cohesive.G_f, ridging.pusher_strip, beam.E/nu); (4) a directory given as the case file is refused
 // as a directory. All checks are exact (bits or strings); there is no tolerance.
 #include <catch2/catch.hpp>
 #include <cstring>
@@ -148,6 +148,11 @@ TEST_CASE("errors raised while building name the key the user wrote", "[io][reso
   // k_V = "auto" = E / d overflows: named as the stiffness the user can set, not as contact.k_v.
   refused(kRidging, "contact.stiffness", {"ice.E=1e308"});
   refused(kFloe, "contact.stiffness", {"floe.E=1e308"});
+  // The material and the floe thickness are checked under the keys the user writes, never beam.E/nu.
+  refused(kRidging, "ice.nu", {"ice.nu=0.5"});
+  refused(kRidging, "ice.E", {"ice.E=0"});
+  refused(kFloe, "floe[0].nu", {"floe.nu=-1"});
+  refused(kRidging, "ridging.h", {"ridging.h=0"});
 }
 
 TEST_CASE("a directory given as the case file is refused as a directory", "[io][resolve]") {
