@@ -127,6 +127,7 @@ RunReport run_case(const RunOptions& opt) {
   const scene::Interactions ix = built.interactions;  // pointers into the terms: stable when the System moves
   if (ix.coupling) ix.coupling->set_exposed_faces(&built.system.exposed_faces);  // so a restore fills the drag mask
   const std::uint64_t hash = scene_hash(built.system);
+  const integrate::SimulationParams params = scene::simulation_params(spec, built);  // the resolved step
   std::optional<integrate::Simulation> simopt;
   if (cp) {
     ParticleState& s = built.system.state;
@@ -147,9 +148,9 @@ RunReport run_case(const RunOptions& opt) {
                                                           built.system.terms[i]->name());
       built.system.terms[i]->restore_history(cp->terms[i].blob);
     }
-    simopt.emplace(std::move(built.system), scene::simulation_params(spec), cp->sim);
+    simopt.emplace(std::move(built.system), params, cp->sim);
   } else {
-    simopt.emplace(std::move(built.system), scene::simulation_params(spec));
+    simopt.emplace(std::move(built.system), params);
   }
   integrate::Simulation& sim = *simopt;
   if (ix.coupling) ix.coupling->set_exposed_faces(&sim.system().exposed_faces);

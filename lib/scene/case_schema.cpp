@@ -8,7 +8,10 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "contact/contact_params.hpp"
 #include "core/error.hpp"
+#include "integrate/simulation.hpp"
+#include "scene/ridging_setup.hpp"
 
 namespace ridgedem::scene {
 
@@ -374,6 +377,7 @@ void Schema::resolve(CaseValues& values) const {
         if (it == t.end()) {
           if (!std::holds_alternative<std::monostate>(k->default_value)) {
             t[k->name] = k->default_value;
+            values.defaulted.insert(path);
           } else if (k->required) {
             throw InputError(path, "(missing)", "required: " + k->expectation());
           }
@@ -470,11 +474,12 @@ KeyDef vec3(std::string sec, std::string name, std::vector<double> def, std::str
 
 /// The Lloyd iteration keys of a tessellated floe, shared by [ridging] and [[floe]].
 void add_lloyd_keys(std::vector<KeyDef>& k, const std::string& sec) {
-  KeyDef lt = number(sec, "lloyd_tol", 1e-3, "", kNone, "Lloyd stops when the RMS generator move < this × cell size");
+  const RidgingParams lib;  // the library's defaults (one literal each, in ridging_setup.hpp)
+  KeyDef lt = number(sec, "lloyd_tol", lib.lloyd_tol, "", kNone, "Lloyd stops when the RMS generator move < this × cell size");
   k.push_back(positive(lt));
-  KeyDef li = typed(ValueType::integer, sec, "lloyd_max_iter", std::int64_t{200}, "cap on Lloyd iterations");
+  KeyDef li = typed(ValueType::integer, sec, "lloyd_max_iter", std::int64_t{lib.lloyd_max_iter}, "cap on Lloyd iterations");
   k.push_back(unscaled(positive(li)));
-  KeyDef lr = number(sec, "lloyd_relaxation", 1.8, "", kNone,
+  KeyDef lr = number(sec, "lloyd_relaxation", lib.lloyd_relaxation, "", kNone,
                      "over-relaxation ω of the Lloyd moves z += ω (c − z) (1 = plain Lloyd, which needs more than 200 "
                      "iterations on lab-scale floes); a step that does not lower the CVT energy is redone plainly");
   lr.min = 1.0;
@@ -511,16 +516,18 @@ void add_material_keys(std::vector<KeyDef>& k, const std::string& sec) {
     k.push_back(positive(gf));
     KeyDef z = number(sec, "damping_ratio", 0.75, "", kNone, "beam damping ratio ζ of the two-particle axial mode [P Table 2]");
     k.push_back(nonneg(z));
-    k.push_back(unscaled(typed(ValueType::string, sec, "damping", std::string("stiffness_proportional"),
+    const bonds::BeamSetOptions lib;  // the library's model defaults (beam_set.hpp)
+    k.push_back(unscaled(typed(ValueType::string, sec, "damping", lib.damping,
                                "beam damping model (registry key in bonds/)")));
-    k.push_back(unscaled(typed(ValueType::string, sec, "criterion", std::string("schreyer_parabola"),
+    k.push_back(unscaled(typed(ValueType::string, sec, "criterion", lib.criterion,
                                "beam failure criterion (registry key in bonds/)")));
-    k.push_back(unscaled(typed(ValueType::string, sec, "softening", std::string("linear_cohesive"),
+    k.push_back(unscaled(typed(ValueType::string, sec, "softening", lib.softening,
                                "cohesive softening law (registry key in bonds/)")));
   }
 
-Schema make_schema() {
-  std::vector<SectionDef> sections = {
+/// The sections, in the order of the resolved case text.
+std::vector<SectionDef> schema_sections() {
+  return {
       {"case", false, 0, "What the case is: labels copied into the result's /meta."},
       {"run", false, 0, "Time stepping: step, duration, reproducibility."},
       {"water", false, 0,
@@ -551,9 +558,10 @@ Schema make_schema() {
                             "omitted), or with [[body]] bodies alone when given.", true,
        {"ridging", "floe"}},
   };
+}
 
-  std::vector<KeyDef> k;
-  // [case]
+/// The keys of [case].
+void case_keys(std::vector<KeyDef>& k) {
   k.push_back(unscaled(typed(ValueType::string, "case", "name", std::string(""), "case name; empty = the case file's folder name")));
   k.push_back(unscaled(typed(ValueType::string, "case", "description", std::string(""), "free text")));
   k.push_back(unscaled(typed(ValueType::string, "case", "set", std::string(""), "parameter-set label, e.g. \"S1\"")));
@@ -562,15 +570,17 @@ Schema make_schema() {
                       "Cauchy–Froude scale factor this case represents (label only; 1 = not scaled)");
     k.push_back(unscaled(positive(l)));
   }
+}
 
-  // [run]
+/// The keys of [run].
+void run_keys(std::vector<KeyDef>& k) {
   {
     KeyDef dt = number("run", "dt", std::string("auto"), "s", kTime,
                        "time step; \"auto\" = dt_safety × the stable-step estimate");
     dt.type = ValueType::number_or_keyword;
     dt.allowed = {"auto"};
     k.push_back(positive(dt));
-    KeyDef sf = number("run", "dt_safety", 0.8, "", kNone,
+    KeyDef sf = number("run", "dt_safety", integrate::SimulationParams{}.dt_safety, "", kNone,
                        "fraction of the stable-step estimate used by dt = \"auto\" (the beam estimate is a lattice "
                        "bound at 0.53–0.58 of the measured limit on tessellated floes, so 0.8 runs at ≈ 0.45 of it)");
     sf.min = 0.0;
@@ -596,8 +606,10 @@ Schema make_schema() {
     th.max = 4096;
     k.push_back(unscaled(nonneg(th)));
   }
+}
 
-  // [water]
+/// The keys of [water].
+void water_keys(std::vector<KeyDef>& k) {
   k.push_back(typed(ValueType::boolean, "water", "enabled", true, "false = no water (no buoyancy, no drag)"));
   {
     KeyDef rho = number("water", "density", 1000.0, "kg m^-3", kDensity, "water density ρ_w [P Table 2]");
@@ -606,16 +618,20 @@ Schema make_schema() {
     KeyDef cd = number("water", "drag_coefficient", 1.0, "", kNone, "quadratic drag coefficient C_d [P Table 2]");
     k.push_back(nonneg(cd));
   }
+}
 
-  // [gravity]
+/// The keys of [gravity].
+void gravity_keys(std::vector<KeyDef>& k) {
   {
     KeyDef g = number("gravity", "g", 9.81, "m s^-2", kAcceleration, "magnitude of gravity [P Table 2]");
     k.push_back(nonneg(g));
     k.push_back(vec3("gravity", "direction", {0.0, 0.0, -1.0}, "", kNone,
                      "direction of gravity (normalised; must be non-zero); the water surface stays normal to z"));
   }
+}
 
-  // [[body]]
+/// The keys of [[body]].
+void body_keys(std::vector<KeyDef>& k) {
   {
     k.push_back(unscaled(typed(ValueType::string, "body", "name", std::string(""), "label used in messages")));
     KeyDef shape = typed(ValueType::string, "body", "shape", Value{}, "shape kind");
@@ -663,8 +679,10 @@ Schema make_schema() {
     motion.allowed = {"free", "fixed", "kinematic"};
     k.push_back(unscaled(motion));
   }
+}
 
-  // [[floe]]
+/// The keys of [[floe]].
+void floe_keys(std::vector<KeyDef>& k) {
   {
     auto len = [&](const char* name, const char* doc) {
       KeyDef d = number("floe", name, Value{}, "m", kLength, doc);
@@ -705,8 +723,10 @@ Schema make_schema() {
     k.push_back(unscaled(motion));
     add_material_keys(k, "floe");
   }
+}
 
-  // [output]
+/// The keys of [output].
+void output_keys(std::vector<KeyDef>& k) {
   {
     KeyDef si = number("output", "series_interval", 0.01, "s", kTime,
                        "interval of the scalar series (energies, counts); 0 = every step");
@@ -718,8 +738,8 @@ Schema make_schema() {
                       "write a checkpoint every this many STEPS; 0 = off");
     ce.unit = "steps";
     k.push_back(unscaled(nonneg(ce)));
-    KeyDef cw = number("output", "checkpoint_wall_interval", 1800.0, "s", kTime,
-                       "also write a checkpoint every this many WALL-CLOCK seconds; 0 = off");
+    KeyDef cw = number("output", "checkpoint_wall_interval", 300.0, "s", kTime,
+                       "also write a checkpoint every this many WALL-CLOCK seconds (a kill loses at most this much work); 0 = off");
     k.push_back(unscaled(nonneg(cw)));
     k.push_back(unscaled(typed(ValueType::string, "output", "checkpoint_file", std::string(""),
                                "checkpoint path; empty = RESULT.checkpoint.h5 beside the result")));
@@ -728,8 +748,10 @@ Schema make_schema() {
     k.push_back(typed(ValueType::boolean, "output", "vertices", true,
                       "store world vertex positions in every snapshot (needed by the XDMF file)"));
   }
+}
 
-  // [ridging]
+/// The keys of [ridging].
+void ridging_keys(std::vector<KeyDef>& k) {
   {
     auto req_len = [&](const char* name, const char* doc) {
       KeyDef d = number("ridging", name, Value{}, "m", kLength, doc);
@@ -760,7 +782,7 @@ Schema make_schema() {
     tm.allowed = {"none"};
     k.push_back(positive(tm));
     req_len("rigid_length", "horizontal extent of the rigid floe from its top front corner (≥ 2× the keel width) [I]");
-    KeyDef sl = number("ridging", "rigid_slope", 30.0, "deg", kNone,
+    KeyDef sl = number("ridging", "rigid_slope", RidgingParams{}.rigid_slope_deg, "deg", kNone,
                        "slope of the rigid floe's even front edge from the horizontal, running down and away [P §2.2.1]");
     sl.min = 0.0;
     sl.min_exclusive = true;
@@ -785,16 +807,21 @@ Schema make_schema() {
     k.push_back(nonneg(pd));
     ratio("ridging", "profile_bin_ratio", 0.5, "profile bin width and line half-width / cell size (MODEL.md §7.3)");
   }
+}
 
-  // [ice]
+/// The keys of [ice].
+void ice_keys(std::vector<KeyDef>& k) {
   add_material_keys(k, "ice");
+}
 
-  // [contact]
+/// The keys of [contact].
+void contact_keys(std::vector<KeyDef>& k) {
   {
     constexpr Dim kStress{1, -1, -2};
     constexpr Dim kVolStiffness{1, -2, -2};
     constexpr Dim kArea{0, 2, 0};
-    KeyDef law = typed(ValueType::string, "contact", "law", std::string("volume_potential"),
+    const contact::ContactParams lib;  // the library's defaults (contact_params.hpp)
+    KeyDef law = typed(ValueType::string, "contact", "law", lib.law,
                        "elastic force law: volume_potential (energy conserving) or volume_linear (Hopkins/Yade type)");
     law.allowed = {"volume_potential", "volume_linear"};
     k.push_back(unscaled(law));
@@ -814,16 +841,30 @@ Schema make_schema() {
     k.push_back(nonneg(sp));
     KeyDef mu = number("contact", "friction", 0.6, "", kNone, "ice–ice Coulomb friction μ [P Table 2]");
     k.push_back(nonneg(mu));
-    KeyDef at = number("contact", "tangential_ratio", 0.5, "", kNone, "tangential / normal contact stiffness (MODEL.md §4.3)");
+    KeyDef at = number("contact", "tangential_ratio", lib.tangential_ratio, "", kNone, "tangential / normal contact stiffness (MODEL.md §4.3)");
     k.push_back(nonneg(at));
-    KeyDef tq = typed(ValueType::string, "contact", "torque", std::string("exact"),
+    KeyDef tq = typed(ValueType::string, "contact", "torque", lib.torque,
                       "elastic torque: exact derivative of the potential, or the paper's centroid lever arm");
     tq.allowed = {"exact", "centroid"};
     k.push_back(unscaled(tq));
     KeyDef sk = number("contact", "skin_ratio", 0.1, "", kNone, "Verlet skin of the broad phase / cell size");
     k.push_back(positive(sk));
   }
-  return Schema(std::move(sections), std::move(k));
+}
+
+Schema make_schema() {
+  std::vector<KeyDef> k;
+  case_keys(k);
+  run_keys(k);
+  water_keys(k);
+  gravity_keys(k);
+  body_keys(k);
+  floe_keys(k);
+  output_keys(k);
+  ridging_keys(k);
+  ice_keys(k);
+  contact_keys(k);
+  return Schema(schema_sections(), std::move(k));
 }
 }  // namespace
 
