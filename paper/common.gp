@@ -16,7 +16,7 @@ set border lw 1
 set tics out nomirror
 set key opaque box lc rgb '#bbbbbb' samplen 2.5 spacing 1.1 Left reverse
 set grid lc rgb '#dddddd' lw 0.6
-D = 'data/synthetic/'
+if (!exists("D")) D = 'data/synthetic/'   # scripts/figures --data-dir DIR sets D = 'DIR/'
 # Repeats: thin grey-blue lines; means: black; phase line: dashed.
 set style line 1 lc rgb '#7f9fbf' lw 0.8
 set style line 2 lc rgb '#000000' lw 2.0
