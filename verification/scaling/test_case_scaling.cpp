@@ -211,7 +211,7 @@ TEST_CASE("lambda = 4 multiplies every dimensional key by exactly 2^(2e); the re
   CHECK(s.number("contact", "friction") == 0.6);
   CHECK(s.integer("output", "checkpoint_every") == 1000);
   CHECK(s.integer("run", "seed") == 3);
-  CHECK(s.number("output", "checkpoint_wall_interval") == 1800.0);
+  CHECK(s.number("output", "checkpoint_wall_interval") == 300.0);  // the default: wall-clock time is not scaled
   const auto b = scene::scale_case(read_values(kBodies), scene::case_schema(), 4.0).values;
   CHECK(b.vector("body", "angular_velocity", 0)[1] == 0.25);
   CHECK(b.number("run", "dt") == 2e-3);
