@@ -263,6 +263,7 @@ snapshot_interval = 0.1
   // The pier belongs to no floe; every cell of the floe is floe 0.
   CHECK(std::count(floe.begin(), floe.end(), -1) == 1);
   CHECK(std::count(floe.begin(), floe.end(), 0) == static_cast<long>(floe.size()) - 1);
+  fs::remove_all(r.parent_path());
 }
 
 TEST_CASE("XDMF of a small ridging run matches its HDF5 file; floe marks ice, rigid floe, sides, pusher",
@@ -299,4 +300,5 @@ snapshot_interval = 0.01
   CHECK(count[2] >= 2);         // side floes on both sides
   CHECK(count[3] >= 1);         // the pusher strip
   CHECK(count[0] > count[3]);   // the free deformable ice
+  fs::remove_all(r.parent_path());
 }
