@@ -1,13 +1,13 @@
-# ridgedem analyze (ridgedem 0.1.0, commit 5b448de3fe0e): ridgedem analyze /work/runs/mini/h0.05_s1.h5 /work/runs/mini/h0.05_s2.h5 /work/runs/mini/h0.065_s1.h5 /work/runs/mini/h0.065_s2.h5 /work/runs/mini/h0.08_s1.h5 /work/runs/mini/h0.08_s2.h5 /work/runs/mini/h0.095_s1.h5 /work/runs/mini/h0.095_s2.h5 /work/runs/mini/h0.11_s1.h5 /work/runs/mini/h0.11_s2.h5 --thickness-ensemble --phase-start 0.8 --phase-window 0.2 --slope-interval 0.4 --out /work/main/paper/data/mini/thickness
-a_origin = 1003.562807  # [N/m^2]
-a_linear = 1241.548736  # [N/m^2]
-b_linear = -20.37754518  # [N/m]
-a_32 = 3337.404059  # [N/m^2.5]
-c_power = 1891.182993  # [N/m^(1+p)]
-p_power = 1.261739358
-p_lo = 1.133109387
-p_hi = 1.39036933
-r_origin = 0.9954793722
-r_linear = 0.9954793722
-r_32 = 0.991996721
-r_power = 0.9940407317
+# ridgedem analyze (ridgedem 0.1.0, commit cfc7fb086573): ridgedem analyze h0.05-s1/result.h5 h0.05-s2/result.h5 h0.065-s1/result.h5 h0.065-s2/result.h5 h0.08-s1/result.h5 h0.08-s2/result.h5 h0.095-s1/result.h5 h0.095-s2/result.h5 h0.11-s1/result.h5 h0.11-s2/result.h5 --out analysis/thickness --thickness-ensemble --phase-start 0.8 --phase-window 0.2 --slope-interval 0.4
+a_origin = 1006.944838  # [N/m^2]
+a_linear = 1306.272996  # [N/m^2]
+b_linear = -25.6299735  # [N/m]
+a_32 = 3354.687539  # [N/m^2.5]
+c_power = 2261.748778  # [N/m^(1+p)]
+p_power = 1.334523164
+p_lo = 1.215823633
+p_hi = 1.453222694
+r_origin = 0.9970708871
+r_linear = 0.9970708871
+r_32 = 0.9942875525
+r_power = 0.9955498763
