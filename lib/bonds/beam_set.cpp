@@ -334,10 +334,8 @@ std::vector<std::uint8_t> BeamSet::save_history() const {
   put(b, static_cast<std::uint64_t>(n));
   for (const Beam& bm : beams_) put(b, bm.kappa);
   for (const Beam& bm : beams_) put(b, bm.D);
-  put_vec(b, stored_);
   put_vec(b, damp_);
   put_vec(b, frac_);
-  put_vec(b, fd_prev_);
   put_vec(b, onset_shares_);
   put_vec(b, events_);
   for (const Beam& bm : beams_) put(b, static_cast<std::uint8_t>(bm.state));
@@ -352,15 +350,35 @@ void BeamSet::restore_history(const std::vector<std::uint8_t>& blob) {
     throw Error("beams: checkpoint holds " + std::to_string(n) + " beams, the case " + std::to_string(beams_.size()));
   for (Beam& bm : beams_) bm.kappa = r.get<double>();
   for (Beam& bm : beams_) bm.D = r.get<double>();
-  r.get_vec(stored_);
   r.get_vec(damp_);
   r.get_vec(frac_);
-  r.get_vec(fd_prev_);
   r.get_vec(onset_shares_);
   r.get_vec(events_);
   for (Beam& bm : beams_) bm.state = static_cast<BondState>(r.get<std::uint8_t>());
   damping_on_ = r.get<std::uint8_t>() != 0;
   if (r.pos != blob.size()) throw Error("beams: checkpoint history has trailing bytes");
+}
+
+// The same expressions, in the same order, as accumulate() evaluated at this state (after its failure update, whose
+// result D and state are restored): stored = (1 − D) U0 and the previous damping forces fk = (1 − D) f_d(rates).
+// A beam that broke keeps neither (accumulate skips it from then on).
+void BeamSet::restored(const ParticleState& s) {
+  const std::int64_t n = static_cast<std::int64_t>(beams_.size());
+#pragma omp parallel for schedule(static) if (n >= kParallelMin)
+  for (std::int64_t b = 0; b < n; ++b) {
+    const Beam& bm = beams_[b];
+    stored_[b] = 0.0;
+    fd_prev_[b] = NaturalForces{};
+    if (bm.state == BondState::broken) continue;
+    const int i = bm.i, j = bm.j;
+    const BeamKinematics k = beam_kinematics(bm, s.x[i], s.q[i], node2_position(bm, s.x[j]), s.q[j]);
+    const double keep = 1.0 - bm.D;
+    if (damping_on_) {
+      const NaturalForces r = deformation_rates(k, s.v[i], s.omega[i], s.v[j], s.omega[j]);
+      fd_prev_[b] = scaled_sum(damping_forces(bm, r), NaturalForces{}, keep);
+    }
+    stored_[b] = keep * strain_energy(bm, k);
+  }
 }
 
 }  // namespace ridgedem::bonds

@@ -59,11 +59,13 @@ class BeamSet final : public ForceTerm {
   /// should keep a safety factor or measure omega_max of the lattice.
   StabilityHint stability(const ParticleState& state) const override;
 
-  /// Exact-restart history (checkpoints): per-beam kappa, D and state, the cumulative dissipation slots, the
-  /// previous damping forces, onset shares, stored energies and the failure log. restore_history throws Error on a
-  /// blob of another beam count.
+  /// Exact-restart history (checkpoints): per-beam kappa, D and state, the cumulative damping and fracture
+  /// dissipation, onset shares and the failure log. restore_history throws Error on a blob of another beam count.
+  /// The stored energies and the previous step's damping forces are not kept: restored() recomputes them from the
+  /// state the last accumulate() saw (they are functions of x^n, q^n, v^{n−½}, omega^{n−½} and D).
   std::vector<std::uint8_t> save_history() const override;
   void restore_history(const std::vector<std::uint8_t>& blob) override;
+  void restored(const ParticleState& state) override;
 
   std::size_t size() const { return beams_.size(); }
   const std::vector<Beam>& beams() const { return beams_; }

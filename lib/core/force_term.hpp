@@ -46,6 +46,9 @@ class ForceTerm {
   /// restore_history(save_history()) on a freshly built term must continue bit for bit.
   virtual std::vector<std::uint8_t> save_history() const { return {}; }
   virtual void restore_history(const std::vector<std::uint8_t>& blob) {}
+  /// Called once after restore_history with the restored state (x^n, q^n, v^{n−½}, omega^{n−½}): a term rebuilds
+  /// here what follows from that state (and so need not be stored), bit for bit as its last accumulate left it.
+  virtual void restored(const ParticleState& state) {}
 };
 
 }  // namespace ridgedem

@@ -15,7 +15,7 @@
 namespace ridgedem::io {
 namespace {
 
-constexpr int kCheckpointVersion = 2;
+constexpr int kCheckpointVersion = 3;
 constexpr const char* kKind = "ridgedem checkpoint";
 constexpr auto kPacked = h5::Storage::packed;
 

@@ -1,7 +1,7 @@
 // ridgedem/io/checkpoint.hpp — everything a run needs to continue bit for bit, in one relocatable HDF5 file:
 // the resolved case, the dynamic state, the integrator's and the force terms' histories, and the results so far
 // (io/run_record.hpp). Shapes, masses and inertias are not stored — they are rebuilt from the case and its seed
-// and checked against `scene_hash`. Every dataset is packed (shuffle + deflate + Fletcher-32): compact, and a
+// and checked against `scene_hash` — nor is what a force term recomputes from the state (ForceTerm::restored). Every dataset is packed (shuffle + deflate + Fletcher-32): compact, and a
 // damaged checkpoint is refused. Written under "<path>.tmp" and renamed, so a checkpoint on disk is complete.
 #pragma once
 #include <cstdint>

@@ -147,6 +147,7 @@ RunReport run_case(const RunOptions& opt) {
                                                           cp->terms[i].name + ", the case has " +
                                                           built.system.terms[i]->name());
       built.system.terms[i]->restore_history(cp->terms[i].blob);
+      built.system.terms[i]->restored(built.system.state);
     }
     simopt.emplace(std::move(built.system), params, cp->sim);
   } else {
