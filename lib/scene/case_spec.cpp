@@ -6,6 +6,9 @@
 #include <limits>
 #include <numbers>
 
+#include "bonds/beam_damping.hpp"
+#include "bonds/failure_criterion.hpp"
+#include "bonds/softening_law.hpp"
 #include "core/error.hpp"
 
 namespace ridgedem::scene {
@@ -50,6 +53,16 @@ void read_material(const CaseValues& v, const char* sec, std::size_t index, doub
   o.damping_params = {{"zeta", v.number(sec, "damping_ratio", index)}};
   o.criterion = v.string(sec, "criterion", index);
   o.softening = v.string(sec, "softening", index);
+  // The model names are checked here, against the registries, so that the error names the user's key.
+  auto known = [&](const char* key, const std::string& name, const std::vector<std::string>& names) {
+    if (std::find(names.begin(), names.end(), name) != names.end()) return;
+    std::string list;
+    for (const auto& n : names) list += (list.empty() ? "" : ", ") + ("\"" + n + "\"");
+    throw InputError(case_schema().display_path(sec, index, key), "\"" + name + "\"", "expected one of " + list);
+  };
+  known("damping", o.damping, bonds::damping_registry().keys());
+  known("criterion", o.criterion, bonds::criterion_registry().keys());
+  known("softening", o.softening, bonds::softening_registry().keys());
 }
 
 /// [contact] -> ContactParams (0 = "auto" for stiffness and a_ref, filled by resolve() and build_scene).

@@ -153,6 +153,11 @@ TEST_CASE("errors raised while building name the key the user wrote", "[io][reso
   refused(kRidging, "ice.E", {"ice.E=0"});
   refused(kFloe, "floe[0].nu", {"floe.nu=-1"});
   refused(kRidging, "ridging.h", {"ridging.h=0"});
+  // Beam model names are checked against the registries under the key the user wrote, not "beam damping".
+  m = refused(kRidging, "ice.damping", {"ice.damping=\"viscous\""});
+  CHECK(contains(m, "stiffness_proportional"));
+  refused(kRidging, "ice.criterion", {"ice.criterion=\"tresca\""});
+  refused(kFloe, "floe[0].softening", {"floe.softening=\"exponential\""});
 }
 
 TEST_CASE("a directory given as the case file is refused as a directory", "[io][resolve]") {
