@@ -45,15 +45,6 @@ std::string fmt(double x, int prec = 6) {
   return b;
 }
 
-bool finite_state(const integrate::Simulation& sim) {
-  const ParticleState& s = sim.system().state;
-  for (std::size_t i = 0; i < s.size(); ++i)
-    if (!s.x[i].allFinite() || !s.q[i].coeffs().allFinite() || !s.v[i].allFinite() || !s.omega[i].allFinite() ||
-        !s.force[i].allFinite() || !s.torque[i].allFinite())
-      return false;
-  return true;
-}
-
 /// The case of the run: the file, or the checkpoint's resolved case with the allowed overrides.
 scene::CaseSpec read_spec(const RunOptions& opt, const io::Checkpoint* cp) {
   if (!cp) {
@@ -240,9 +231,11 @@ RunReport run_case(const RunOptions& opt) {
       if (a == Action::checkpoint) {
         // A state that went bad between guard checks is never written over the last good checkpoint: it is
         // handled as the instability it is (the guard's own schedule, part of the checkpoint, stays untouched).
-        if (!finite_state(sim))
+        std::string what;
+        if (const auto bad = integrate::InstabilityGuard::first_non_finite(sim.system().state, what); bad >= 0)
           throw InstabilityError("non-finite state at t = " + fmt(sim.time()) + " s (step " +
-                                 std::to_string(sim.step_index()) + "), found when writing a checkpoint");
+                                 std::to_string(sim.step_index()) + "): particle " + std::to_string(bad) +
+                                 " has a non-finite " + what + ", found when writing a checkpoint");
         save(checkpoint("periodic"), cp_path);
         policy.written();
       }
