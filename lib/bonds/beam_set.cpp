@@ -273,7 +273,36 @@ StabilityHint BeamSet::stability(const ParticleState& s) const {
       best.where = "beam lattice at particle " + std::to_string(p);
     }
   }
+  best.covered = true;  // every beam mode is in add_linearisation()
   return best;
+}
+
+void BeamSet::add_linearisation(const ParticleState& s, Linearisation& out) const {
+  // Mode group of each local dof (u1, w1, u2, w2; components along e1, e2, e3): 0 axial (u_1), 1 torsion (w_1),
+  // 2 bending about e2 (u_3, w_2), 3 bending about e3 (u_2, w_3); local_stiffness() couples only dofs of one group,
+  // so the damping matrix is C_ab = beta_g(a) K_ab (damping_forces(): beta_g K_g per group).
+  static constexpr int group[12] = {0, 3, 2, 1, 2, 3, 0, 3, 2, 1, 2, 3};
+  const std::size_t first = out.blocks.size();
+  std::size_t n_live = 0;
+  for (const Beam& bm : beams_) n_live += bm.state != BondState::broken;
+  out.blocks.resize(first + n_live);
+  std::size_t k = first;
+  for (const Beam& bm : beams_) {
+    if (bm.state == BondState::broken) continue;
+    const BeamKinematics kin = beam_kinematics(bm, s.x[bm.i], s.q[bm.i], node2_position(bm, s.x[bm.j]), s.q[bm.j]);
+    const double keep = 1.0 - bm.D;
+    const Eigen::Matrix<double, 12, 12> Kl = keep * local_stiffness(bm);
+    Eigen::Matrix<double, 12, 12> Cl = Eigen::Matrix<double, 12, 12>::Zero();
+    if (damping_on_)
+      for (int a = 0; a < 12; ++a) Cl.row(a) = bm.beta[group[a]] * Kl.row(a);
+    Eigen::Matrix<double, 12, 12> T = Eigen::Matrix<double, 12, 12>::Zero();  // local -> world
+    for (int d = 0; d < 4; ++d) T.block<3, 3>(3 * d, 3 * d) = kin.E;
+    Linearisation::Block& b = out.blocks[k++];
+    b.i = bm.i;
+    b.j = bm.j;
+    b.K = T * Kl * T.transpose();
+    b.C = T * Cl * T.transpose();
+  }
 }
 
 bool BeamSet::excludes_contact(std::int32_t i, std::int32_t j) const {

@@ -58,6 +58,9 @@ class BeamSet final : public ForceTerm {
   /// a particle with d beams can have a lattice mode up to ~sqrt(d) times faster (MODEL.md §6), so integrators
   /// should keep a safety factor or measure omega_max of the lattice.
   StabilityHint stability(const ParticleState& state) const override;
+  /// Each unbroken beam's (1 - D) K and (1 - D) C (stiffness-proportional per mode group) rotated into its current
+  /// triad: the exact linear Timoshenko stiffness of the lattice about the current configuration.
+  void add_linearisation(const ParticleState& state, Linearisation& out) const override;
 
   /// Exact-restart history (checkpoints): per-beam kappa, D and state, the cumulative damping and fracture
   /// dissipation, onset shares and the failure log. restore_history throws Error on a blob of another beam count.

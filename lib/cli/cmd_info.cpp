@@ -7,6 +7,7 @@
 #include <cmath>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <sstream>
 
 #include "cli/args.hpp"
@@ -65,6 +66,7 @@ struct Cost {
   double steps = 0.0;          ///< whole steps for run.duration
   long long measured = 0;      ///< steps timed
   double wall_per_step = 0.0;  ///< [s]; 0 if none timed
+  double closure = std::numeric_limits<double>::quiet_NaN();  ///< ledger closure after the timed steps [-]
 };
 
 /// Steps for the duration, and a few of them timed (at most ~0.2 s wall) to extrapolate the wall time.
@@ -72,6 +74,10 @@ Cost measure_cost(const scene::CaseSpec& spec, scene::BuiltScene& built) {
   Cost c;
   c.steps = std::ceil(spec.run.duration / built.dt - 0.5);
   integrate::Simulation sim(std::move(built.system), scene::simulation_params(spec, built));
+  // The ledger closure over the timed steps, as the run's LedgerMonitor defines it (lib/MODEL.md §6).
+  const EnergyLedger e0 = sim.ledger();
+  const double H0 = e0.stored() + e0.dissipated() - e0.work_in;
+  const double S0 = std::abs(e0.kinetic) + std::abs(e0.beam_elastic) + std::abs(e0.contact_elastic);
   const auto t0 = std::chrono::steady_clock::now();
   double el = 0.0;
   while (c.measured < 1000 && c.measured < c.steps && el < 0.2) {
@@ -80,6 +86,10 @@ Cost measure_cost(const scene::CaseSpec& spec, scene::BuiltScene& built) {
     el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
   if (c.measured > 0 && el > 0) c.wall_per_step = el / static_cast<double>(c.measured);
+  const EnergyLedger e = sim.ledger();
+  const double put_in = e.work_in + S0;
+  if (c.measured > 0 && put_in > 1e-9 * (std::abs(e.gravity_potential) + std::abs(e.buoyancy_potential)))
+    c.closure = (e.stored() + e.dissipated() - e.work_in - H0) / put_in;
   return c;
 }
 
@@ -99,10 +109,16 @@ void print_json(const std::string& path, const std::vector<std::string>& overrid
   std::cout << "{\"case\": " << json_string(path) << ", \"name\": " << json_string(spec.info.name)
             << ", \"particles\": " << particles << ", \"beams\": " << beams << ", \"dt\": " << json_number(dt)
             << ", \"dt_origin\": " << json_string(dt_origin) << ", \"dt_crit\": " << json_number(dt_crit)
+            << ", \"dt_safety\": " << json_number(spec.run.dt_safety)
+            << ", \"stable_step\": " << json_string(spec.run.stable_step)
+            << ", \"dt_crit_spectral\": " << json_number(built.stable_step.dt_spectral)
+            << ", \"dt_crit_bound\": " << json_number(built.stable_step.dt_bound)
+            << ", \"dt_limited_by\": " << json_string(built.stable_step.where)
             << ", \"steps\": " << json_number(c.steps) << ", \"duration\": " << json_number(spec.run.duration)
             << ", \"threads\": " << threads << ", \"measured_steps\": " << c.measured
             << ", \"wall_seconds\": " << (c.measured > 0 ? json_number(wall) : "null")
-            << ", \"cost_core_seconds\": " << (c.measured > 0 ? json_number(wall * threads) : "null") << "}\n";
+            << ", \"cost_core_seconds\": " << (c.measured > 0 ? json_number(wall * threads) : "null")
+            << ", \"ledger_closure\": " << (std::isfinite(c.closure) ? json_number(c.closure) : "null") << "}\n";
 }
 
 void print_case(const std::string& path, const std::vector<std::string>& overrides) {
@@ -159,14 +175,27 @@ void print_case(const std::string& path, const std::vector<std::string>& overrid
     std::cout << "\n";
   }
   const auto& st = built.stable_step;
-  std::cout << "stable step estimate dt_crit = " << st.dt_crit << " s (limited by " << st.where << ")\n";
-  std::cout << "time step dt = " << built.dt << " s" << (spec.run.dt ? "" : " (auto: dt_safety x dt_crit)") << "\n";
+  std::cout << "stable step estimate dt_crit = " << st.dt_crit << " s (run.stable_step = \"" << spec.run.stable_step
+            << "\"; limited by " << st.where << ")\n";
+  std::cout << "  spectral estimate " << st.dt_spectral << " s, lattice bound " << st.dt_bound << " s (limited by "
+            << st.where_bound << ")\n";
+  std::cout << "time step dt = " << built.dt << " s";
+  if (spec.run.dt)
+    std::cout << " (given: " << std::setprecision(3) << *spec.run.dt / st.dt_crit << std::setprecision(6)
+              << " x dt_crit)";
+  else
+    std::cout << " (auto: run.dt_safety = " << spec.run.dt_safety << " x dt_crit)";
+  std::cout << "\n";
   const Cost c = measure_cost(spec, built);
   std::cout << "expected cost: " << count_text(c.steps) << " steps for " << spec.run.duration << " s";
   if (c.measured > 0)
     std::cout << ", about " << std::setprecision(3) << c.wall_per_step * c.steps << " s wall with "
               << omp_get_max_threads() << " threads (from " << c.measured << " measured steps)";
-  std::cout << "\n";
+  std::cout << "; energy ledger closure ";
+  if (std::isfinite(c.closure)) std::cout << std::setprecision(2) << 100.0 * c.closure << " %";
+  else std::cout << "n/a (no energy put in yet)";
+  std::cout << " after the timed steps (the run stops above run.ledger_tolerance = " << std::setprecision(3)
+            << 100.0 * spec.run.ledger_tolerance << " %)\n";
   const auto samples = [&](double interval, double otherwise) {
     return interval > 0 ? count_text(std::floor(spec.run.duration / interval) + 1) : count_text(otherwise);
   };
@@ -194,7 +223,8 @@ CommandRegistrar reg{Command{"info", "show build facts; with a case: the resolve
                              "the bodies, the stable time-step estimate, the step used and the expected cost.\n"
                              "Each resolved value's comment says where it came from (default, or the auto rule).\n\n"
                              "  --json   print only one JSON object: case, name, particles, beams, dt, dt_origin,\n"
-                             "           dt_crit, steps, duration, threads, measured_steps, wall_seconds and\n"
+                             "           dt_crit (the estimate in force), dt_safety, stable_step, dt_crit_spectral,\n"
+                             "           dt_crit_bound, dt_limited_by, steps, duration, threads, measured_steps, wall_seconds and\n"
                              "           cost_core_seconds (wall_seconds x threads; null when no step was timed)",
                              10, run_info}};
 

@@ -164,6 +164,7 @@ StabilityHint ContactModel::stability(const ParticleState& s) const {
   double w2 = 0.0;
   for (const auto& r : history_.records())
     if (r.touching && r.m_eff > 0.0) w2 = std::max(w2, r.k_n / r.m_eff);
+  h.covered = w2 > 0.0;  // touching pairs are in add_linearisation(); a prospective contact is not
   if (w2 == 0.0) {
     // No contact yet: a flat contact of area A_ref (or of the smallest face scale) on the lightest free body.
     double m_min = std::numeric_limits<double>::infinity(), a = params_.a_ref;
@@ -183,6 +184,31 @@ StabilityHint ContactModel::stability(const ParticleState& s) const {
   }
   h.omega = std::sqrt(w2);
   return h;
+}
+
+void ContactModel::add_linearisation(const ParticleState& s, Linearisation& out) const {
+  for (const auto& r : history_.records()) {
+    if (!r.touching || !(r.k_n > 0.0)) continue;
+    const std::int32_t i = key_first(r.key), j = key_second(r.key);
+    Vec3 d = s.x[static_cast<std::size_t>(j)] - s.x[static_cast<std::size_t>(i)];
+    if (!(d.norm() > 0.0)) continue;
+    d.normalize();
+    const Mat3 P = d * d.transpose();
+    const Mat3 k = r.k_n * P + params_.tangential_ratio * r.k_n * (Mat3::Identity() - P);
+    const Mat3 c = (2.0 * params_.damping_ratio * std::sqrt(r.m_eff * r.k_n)) * P;  // normal damping only
+    Linearisation::Block b;
+    b.i = i;
+    b.j = j;
+    b.K.block<3, 3>(0, 0) = k;
+    b.K.block<3, 3>(6, 6) = k;
+    b.K.block<3, 3>(0, 6) = -k;
+    b.K.block<3, 3>(6, 0) = -k;
+    b.C.block<3, 3>(0, 0) = c;
+    b.C.block<3, 3>(6, 6) = c;
+    b.C.block<3, 3>(0, 6) = -c;
+    b.C.block<3, 3>(6, 0) = -c;
+    out.blocks.push_back(b);
+  }
 }
 
 }  // namespace ridgedem::contact

@@ -38,6 +38,9 @@ class ContactModel final : public ForceTerm {
   /// Largest sqrt(k_n / m*) over the touching contacts (k_n = law stiffness, e.g. k_V A_c^2/A_ref), with zeta_c;
   /// before any contact: k_V A_ref (potential law, A_c = A_ref) or k_V sqrt(A_min) on the smallest free mass.
   StabilityHint stability(const ParticleState& state) const override;
+  /// Each touching pair as a normal spring k_n and a tangential one alpha_t k_n between the two centroids, along
+  /// the chord (the contact point's lever arms are not kept; MODEL.md §6.2), with the normal damping c_n.
+  void add_linearisation(const ParticleState& state, Linearisation& out) const override;
   /// Checkpoint: the contact records (V_p, f_t, A_ref, hints, last evaluation, per-contact energies) and the
   /// cumulative dissipation totals. restore_history() on a freshly built model (same shapes, params, particle
   /// count) makes the next accumulate() rebuild the broad phase and the gather lists from the current state:

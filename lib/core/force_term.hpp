@@ -30,6 +30,25 @@ struct StabilityHint {
   double omega = 0.0;
   double zeta = 0.0;
   std::string where;  ///< human-readable origin ("beam 12 axial", "contact stiffness", ...)
+  /// The mode belongs to the term's linearisation (ForceTerm::add_linearisation): the spectral estimate of the
+  /// assembled system replaces this hint, which stays as the bound (integrate/stable_step.hpp). A hint for a mode
+  /// the linearisation cannot see (a contact that has not opened yet) leaves this false and is always used.
+  bool covered = false;
+};
+
+/// The linearised stiffness K = -d(force, torque)/d(x, theta) and damping C = -d(force, torque)/d(v, omega) of the
+/// force terms about a state, as 12x12 blocks coupling two particles (world frame, dofs: x_i, theta_i, x_j, theta_j;
+/// i == j for a one-particle term: only the upper-left 6x6 block counts). The material part only: the geometric
+/// stiffness of the prestress is left out (small for ice at rest; the guard and the ledger are the backstop).
+/// Used for the spectral stable-step estimate (integrate/spectral_step.hpp, lib/MODEL.md §6.2).
+struct Linearisation {
+  struct Block {
+    std::int32_t i = -1, j = -1;
+    Eigen::Matrix<double, 12, 12> K = Eigen::Matrix<double, 12, 12>::Zero();
+    Eigen::Matrix<double, 12, 12> C = Eigen::Matrix<double, 12, 12>::Zero();
+  };
+  std::vector<Block> blocks;
+  std::vector<std::uint8_t> origin;  ///< per block: index of the term that added it (for "where")
 };
 
 class ForceTerm {
@@ -41,6 +60,8 @@ class ForceTerm {
   virtual void add_to_ledger(EnergyLedger& ledger) const = 0;
   /// The most restrictive mode this term introduces (omega = 0 if none).
   virtual StabilityHint stability(const ParticleState& state) const { return {}; }
+  /// Appends this term's linearisation about `state` (see Linearisation); a term without one adds nothing.
+  virtual void add_linearisation(const ParticleState& state, Linearisation& out) const {}
   /// Opaque history for exact restarts (checkpoints): everything the term keeps between steps beyond the
   /// particle state (contact springs, damage, cumulative dissipation). Empty for a stateless term.
   /// restore_history(save_history()) on a freshly built term must continue bit for bit.

@@ -74,7 +74,7 @@ std::vector<std::unique_ptr<ForceTerm>> make_hydro_terms(System& sys) {
 
 }  // namespace
 
-StableStep initial_stable_step(System& sys) {
+StableStep initial_stable_step(System& sys, StepEstimate method) {
   ParticleState s = sys.state;  // the estimate sees the state the Simulation will prepare, not this one changed
   prepare_state(s, false);
   geometry::PosedShapes& ps = *sys.shapes;
@@ -88,7 +88,7 @@ StableStep initial_stable_step(System& sys) {
   std::vector<const ForceTerm*> terms;
   for (const auto& t : hydro) terms.push_back(t.get());
   for (const auto& t : sys.terms) terms.push_back(t.get());
-  return estimate_stable_step(s, terms);
+  return estimate_stable_step(s, terms, method);
 }
 
 double choose_step(const StableStep& st, std::optional<double> dt, double dt_safety, bool allow_unstable) {
@@ -114,6 +114,11 @@ Simulation::Simulation(System&& system, const SimulationParams& params)
 Simulation::Simulation(System&& system, const SimulationParams& params, const SimulationCheckpoint& restart)
     : sys_(std::make_unique<System>(std::move(system))), params_(params), guard_(params.guard) {
   init(params, &restart);
+}
+
+StableStep Simulation::current_stable_step() const {
+  std::vector<const ForceTerm*> terms(order_.begin(), order_.end());
+  return estimate_stable_step(sys_->state, terms, params_.step_estimate);
 }
 
 void Simulation::init(const SimulationParams& params, const SimulationCheckpoint* restart) {
@@ -158,7 +163,7 @@ void Simulation::init(const SimulationParams& params, const SimulationCheckpoint
   for (auto& t : sys.terms) order_.push_back(t.get());
 
   std::vector<const ForceTerm*> cterms(order_.begin(), order_.end());
-  stable_ = estimate_stable_step(s, cterms);
+  stable_ = estimate_stable_step(s, cterms, params.step_estimate);
 
   prev_force_.assign(n, Vec3::Zero());
   prev_torque_.assign(n, Vec3::Zero());

@@ -60,6 +60,7 @@ struct SimulationParams {
   bool dt_auto = false;             ///< dt = dt_safety × stable-step estimate
   double dt_safety = 0.8;           ///< factor on the estimate for dt_auto
   bool allow_unstable = false;      ///< accept a dt above the estimate
+  StepEstimate step_estimate = StepEstimate::spectral;  ///< which estimate is dt_crit (stable_step.hpp)
   bool initial_velocity_half_step = false;  ///< state.v/omega already hold v^{−½}, omega^{−½}
   int rotation_iterations = 3;      ///< fixed-point passes for R^{n+½} (>= 1; 2+ recommended)
   GuardParams guard;
@@ -68,7 +69,7 @@ struct SimulationParams {
 /// The stable-step estimate that a Simulation constructed now from `system` would compute (shapes posed at the
 /// prepared initial state, then buoyancy, drag and System::terms in evaluation order), without constructing
 /// one. Poses system.shapes (the Simulation re-poses them to the same bits); leaves system.state unchanged.
-StableStep initial_stable_step(System& system);
+StableStep initial_stable_step(System& system, StepEstimate method = StepEstimate::spectral);
 
 /// The time-step rule: `dt` empty ("auto") gives dt_safety × estimate.dt_crit (InputError "run.dt" when nothing
 /// limits the step); a given dt must be positive and, unless allow_unstable, at most the estimate (InputError
@@ -116,6 +117,8 @@ class Simulation {
   std::int64_t step_index() const { return step_; }
   double dt() const { return dt_; }
   const StableStep& stable_step() const { return stable_; }  ///< the estimate at construction
+  /// The estimate at the current state (open contacts, damaged and broken beams), by params.step_estimate.
+  StableStep current_stable_step() const;
 
   System& system() { return *sys_; }
   const System& system() const { return *sys_; }

@@ -1,30 +1,72 @@
 // ridgedem/integrate/stable_step.cpp — stable-step estimate and its numerical measurement (see stable_step.hpp).
 #include "integrate/stable_step.hpp"
 
+#include "integrate/spectral_step.hpp"
+
 #include <Eigen/Dense>
+#include <algorithm>
+#include <iomanip>
+#include <sstream>
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <vector>
 
 namespace ridgedem::integrate {
 
+// The spectral estimate is this fraction of the linear limit of the assembled system at the state given. The
+// run's limit, measured by bisection (scripts/critical-step), against that linear limit at t = 0: cases/mini
+// -2.2 % (stable end of a 3 % bracket: 2.63e-4 s stable, 2.72e-4 unstable, linear limit 2.69e-4), cases/lab/S1
+// +0.2 % (2.58e-4 stable, linear 2.576e-4). What the linearisation leaves out (the geometric stiffness of the
+// prestress, the contacts' lever arms, contacts that open during the run) is within a few per cent; 0.95 keeps the
+// estimate below every measured stable step (validation/stability/README.md) and within 10 % of it.
+constexpr double kSpectralMargin = 0.95;
+
 double critical_step(double omega, double zeta) {
   if (!(omega > 0.0)) return std::numeric_limits<double>::infinity();
   return (2.0 / omega) * (std::sqrt(1.0 + zeta * zeta) - zeta);
 }
 
-StableStep estimate_stable_step(const ParticleState& state, std::span<const ForceTerm* const> terms) {
+StableStep estimate_stable_step(const ParticleState& state, std::span<const ForceTerm* const> terms,
+                                StepEstimate method) {
   StableStep best;
-  for (const ForceTerm* t : terms) {
+  best.method = method;
+  struct Mode {
+    double dt = std::numeric_limits<double>::infinity(), omega = 0.0, zeta = 0.0;
+    std::string where = "no stiffness";
+  } bound, spectral;
+  Linearisation lin;
+  for (std::size_t k = 0; k < terms.size(); ++k) {
+    const ForceTerm* t = terms[k];
     const StabilityHint h = t->stability(state);
     const double dt = critical_step(h.omega, h.zeta);
-    if (dt < best.dt_crit) {
-      best.dt_crit = dt;
-      best.omega = h.omega;
-      best.zeta = h.zeta;
-      best.where = h.where.empty() ? t->name() : h.where;
-    }
+    const std::string where = h.where.empty() ? t->name() : h.where;
+    if (dt < bound.dt) bound = {dt, h.omega, h.zeta, where};
+    if (!h.covered && dt < spectral.dt) spectral = {dt, h.omega, h.zeta, where};
+    t->add_linearisation(state, lin);
+    lin.origin.resize(lin.blocks.size(), static_cast<std::uint8_t>(std::min<std::size_t>(k, 255)));
   }
+  const SpectralStep sp = spectral_stable_step(state, lin);
+  best.lanczos_iterations = sp.iterations;
+  if (kSpectralMargin * sp.dt_crit < spectral.dt) {
+    std::ostringstream w;
+    const std::string term = sp.origin >= 0 && static_cast<std::size_t>(sp.origin) < terms.size()
+                                 ? terms[static_cast<std::size_t>(sp.origin)]->name()
+                                 : std::string("system");
+    w << "spectral: highest mode of the " << term << " linearisation (" << std::lround(100.0 * sp.origin_share)
+      << " % of its strain energy), largest at particle " << sp.particle << ", "
+      << std::lround(100.0 * sp.rotation_share) << " % rotation, zeta = " << std::setprecision(3) << sp.zeta
+      << ", " << sp.iterations << " Lanczos steps";
+    spectral = {kSpectralMargin * sp.dt_crit, sp.omega, sp.zeta, w.str()};
+  }
+  best.dt_bound = bound.dt;
+  best.where_bound = bound.where;
+  best.dt_spectral = spectral.dt;
+  best.where_spectral = spectral.where;
+  const Mode& use = method == StepEstimate::spectral ? spectral : bound;
+  best.dt_crit = use.dt;
+  best.omega = use.omega;
+  best.zeta = use.zeta;
+  best.where = use.where;
   return best;
 }
 

@@ -16,15 +16,28 @@ namespace ridgedem::integrate {
 /// dt_crit of one damped mode [s]; +inf when omega = 0.
 double critical_step(double omega, double zeta);
 
+/// Which estimate sets dt_crit: the spectrum of the assembled system (spectral_step.hpp) with the hints of what it
+/// cannot see, or the terms' hints alone (the per-particle lattice bound; the estimate of ridgedem <= 0.4).
+enum class StepEstimate { spectral, bound };
+
 struct StableStep {
-  double dt_crit = std::numeric_limits<double>::infinity();  ///< [s]
+  double dt_crit = std::numeric_limits<double>::infinity();  ///< the estimate in force [s]
   double omega = 0.0;                                        ///< of the limiting mode [rad/s]
   double zeta = 0.0;
   std::string where = "no stiffness";                        ///< origin of the limiting mode
+  StepEstimate method = StepEstimate::spectral;
+  // Both estimates, whichever is in force:
+  double dt_spectral = std::numeric_limits<double>::infinity();  ///< min(spectral, uncovered hints) [s]
+  std::string where_spectral = "no stiffness";
+  double dt_bound = std::numeric_limits<double>::infinity();     ///< min over all hints [s]
+  std::string where_bound = "no stiffness";
+  int lanczos_iterations = 0;
 };
 
-/// Minimum of the terms' critical steps at the given state.
-StableStep estimate_stable_step(const ParticleState& state, std::span<const ForceTerm* const> terms);
+/// The stable step at the given state: the terms' hints (stability()) and the spectral estimate of their
+/// linearisations (add_linearisation()); `method` picks which one is dt_crit.
+StableStep estimate_stable_step(const ParticleState& state, std::span<const ForceTerm* const> terms,
+                                StepEstimate method = StepEstimate::spectral);
 
 /// Adds the forces and torques at state's x, q, v, omega into state.force / state.torque (which the caller
 /// zeroes); must be stateless (no history updates), e.g. gravity + buoyancy or test springs.

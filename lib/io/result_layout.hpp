@@ -37,6 +37,8 @@
 //                    largest and the mean D of the beams ending at the body, 0 without beams), with vertices
 //                    also face_damage_max, face_damage_mean (F: the same per XDMF cell)
 //   Series of cases with interactions: n_contacts (contact), n_broken and n_softening (beams).
+//   Last column of every run: dt_crit, the stable-step estimate at the latest repeat (run.stable_step_interval;
+//   run/stable_step_monitor.hpp); /meta dt_crit_min, dt_crit_min_time, dt_over_dt_crit_max.
 #pragma once
 
 namespace ridgedem::io::layout {

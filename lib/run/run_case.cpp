@@ -20,6 +20,7 @@
 #include "run/run_setup.hpp"
 #include "run/sampler.hpp"
 #include "run/scene_observers.hpp"
+#include "run/stable_step_monitor.hpp"
 #include "scene/scene_builder.hpp"
 
 namespace ridgedem::run {
@@ -154,11 +155,14 @@ RunReport run_case(const RunOptions& opt) {
   SceneObservers so = scene_observers(built, spec, sim.system().state.size());
   std::vector<Column> columns = base_columns();
   for (Column& c : so.columns) columns.push_back(std::move(c));
+  StableStepMonitor stable(spec.run.stable_step_interval);
+  columns.push_back(stable.column());
   Sampler sampler(std::move(columns), spec.output.series_interval, spec.output.snapshot_interval, ix.beams);
   CheckpointPolicy policy({spec.output.checkpoint_every, spec.output.checkpoint_wall_interval, opt.wall_budget_s,
                            opt.interrupt_after_steps, opt.stop_flag});
   std::vector<const Observer*> describers;
   for (const auto& o : so.observers) describers.push_back(o.get());
+  describers.push_back(&stable);
   ProgressReporter progress(opt.progress, duration, describers);
   // The ledger monitor checks on the guard's schedule, after the sampler has taken the run's first row.
   LedgerMonitor ledger(spec.run.ledger_tolerance, integrate::GuardParams{}.interval);
@@ -166,12 +170,14 @@ RunReport run_case(const RunOptions& opt) {
   for (const auto& o : so.observers) observers.push_back(o.get());
   observers.push_back(&sampler);
   observers.push_back(&ledger);
+  observers.push_back(&stable);
   observers.push_back(&policy);
   observers.push_back(&progress);
 
   io::RunRecord record;
   if (cp) {
     record = std::move(cp->record);
+    stable.resumed(record);
     const auto expected = sampler.empty_series();
     bool same = record.series.size() == expected.size();
     for (std::size_t c = 0; same && c < expected.size(); ++c) same = record.series[c].name == expected[c].name;

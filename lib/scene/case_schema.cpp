@@ -581,12 +581,24 @@ void run_keys(std::vector<KeyDef>& k) {
     dt.allowed = {"auto"};
     k.push_back(positive(dt));
     KeyDef sf = number("run", "dt_safety", integrate::SimulationParams{}.dt_safety, "", kNone,
-                       "fraction of the stable-step estimate used by dt = \"auto\" (the beam estimate is a lattice "
-                       "bound at 0.53–0.58 of the measured limit on tessellated floes, so 0.8 runs at ≈ 0.45 of it)");
+                       "fraction of the stable-step estimate used by dt = \"auto\" (the spectral estimate is 0.95 of "
+                       "the linear limit and 0.92–0.96 of the measured one on tessellated floes, so 0.8 runs at ≈ 0.75 "
+                       "of the measured limit; MODEL.md §6.2)");
     sf.min = 0.0;
     sf.min_exclusive = true;
     sf.max = 1.0;
     k.push_back(sf);
+    KeyDef se = typed(ValueType::string, "run", "stable_step", std::string("spectral"),
+                      "the stable-step estimate: \"spectral\" = the highest mode of the assembled lattice and contacts "
+                      "(Lanczos, within a few % of the linear limit) with the hints it cannot see (contacts not yet "
+                      "open, buoyancy); \"bound\" = the per-particle lattice bound (the estimate before 0.1.0 + spectral, at "
+                      "0.53–0.58 of the measured limit; MODEL.md §6.2)");
+    se.allowed = {"spectral", "bound"};
+    k.push_back(unscaled(se));
+    KeyDef si = number("run", "stable_step_interval", 1.0, "s", kTime,
+                       "simulated time between repeats of the stable-step estimate during a run (series column dt_crit, "
+                       "/meta dt_crit_min; it never changes the step); 0 = only at the start");
+    k.push_back(nonneg(si));
     k.push_back(typed(ValueType::boolean, "run", "allow_unstable", false,
                       "run even if dt exceeds the stable-step estimate (otherwise the case is refused)"));
     // 10 %: stable runs drift by -0.9 ... +2.8 % (cases/mini at the auto step and 2.1x it: never above 0; a floe

@@ -104,6 +104,8 @@ CaseSpec case_spec_from_values(CaseValues values, std::string base_dir, std::str
   if (std::holds_alternative<double>(dt)) c.run.dt = std::get<double>(dt);
   c.run.dt_safety = v.number("run", "dt_safety");
   c.run.allow_unstable = v.boolean("run", "allow_unstable");
+  c.run.stable_step = v.string("run", "stable_step");
+  c.run.stable_step_interval = v.number("run", "stable_step_interval");
   c.run.ledger_tolerance = v.number("run", "ledger_tolerance");
   c.run.duration = v.number("run", "duration");
   c.run.seed = static_cast<std::uint64_t>(v.integer("run", "seed"));

@@ -25,6 +25,8 @@ struct RunSpec {
   std::optional<double> dt;  ///< [s]; nullopt = "auto"
   double dt_safety = 0.0;
   bool allow_unstable = false;
+  std::string stable_step;   ///< run.stable_step: "spectral" | "bound"
+  double stable_step_interval = 0.0;  ///< run.stable_step_interval [s]: the estimate repeated during the run
   double ledger_tolerance = 0.0;  ///< from the schema (run.ledger_tolerance)
   double duration = 0.0;     ///< [s]
   std::uint64_t seed = 0;

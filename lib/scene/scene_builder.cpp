@@ -12,6 +12,11 @@
 namespace ridgedem::scene {
 namespace {
 
+/// run.stable_step (the schema allows only these two names).
+integrate::StepEstimate step_estimate(const CaseSpec& spec) {
+  return spec.run.stable_step == "bound" ? integrate::StepEstimate::bound : integrate::StepEstimate::spectral;
+}
+
 geometry::ConvexPolyhedron input_shape(const CaseSpec& spec, const BodySpec& b, std::size_t i) {
   const Schema& schema = case_schema();
   switch (b.shape) {
@@ -152,7 +157,7 @@ BuiltScene build_scene(const CaseSpec& spec) {
     out.interactions = add_interactions(sys, std::move(lattice), options, std::move(cs), autos);
   }
   // The time step: one rule (integrate::choose_step), on the estimate the Simulation will compute.
-  out.stable_step = integrate::initial_stable_step(sys);
+  out.stable_step = integrate::initial_stable_step(sys, step_estimate(spec));
   out.dt = integrate::choose_step(out.stable_step, spec.run.dt, spec.run.dt_safety, spec.run.allow_unstable);
   if (!spec.run.dt) autos.push_back({"run.dt", out.dt, rule::kDt});
   out.provenance.defaulted = spec.values.defaulted;
@@ -173,6 +178,7 @@ integrate::SimulationParams simulation_params(const CaseSpec& spec) {
   p.dt = spec.run.dt.value_or(0.0);
   p.dt_safety = spec.run.dt_safety;
   p.allow_unstable = spec.run.allow_unstable;
+  p.step_estimate = step_estimate(spec);
   return p;
 }
 

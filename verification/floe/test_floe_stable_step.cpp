@@ -1,29 +1,26 @@
 // Rung `beam` (floe level) — the stable time step of a damped tessellated beam lattice.
 //
-// STATUS: the safety claim below (estimate <= limit) FAILS (estimate/measured = 1.64 and 1.81 for seeds 1, 2):
-// the per-beam two-particle estimate of BeamSet::stability is not a bound for the lattice, so a given dt
-// between the true limit and the
-// estimate is accepted by the Simulation and blows up (the guard then catches it). dt = auto (0.5 x estimate) is
-// safe here (0.82 and 0.90 of the limit) but only just: on a 277-cell floe (hidden case "[.large]") the ratio is
-// 1.86, i.e. dt_auto = 0.93 of the limit. Reported to the lead; the assertion is kept, not loosened.
-//
 // Claim: for a small tessellated floe (7.5 m x 4.5 m, dbar = 1.5 m, h = 1 m, E = 1 GPa, 17 cells, the cell
 // nearest the centre fixed so that there are no rigid-body modes) with the default beam damping
-// (stiffness-proportional, zeta = 0.75 on each beam's two-particle axial mode, MODEL.md §2.4) the Simulation's
-// stable-step estimate (integrate/stable_step.hpp: min over beams of the damped two-particle limit
-// (2/omega)(sqrt(1+zeta^2) - zeta)) is SAFE, i.e. <= the actual central-difference limit, and not absurdly
-// conservative; a step just above the actual limit is caught by the InstabilityGuard as an InstabilityError with
-// a finite last good state.
-// Reference (independent of the estimate): the actual limit dt_run is measured by bisection on dt of short runs
+// (stiffness-proportional, zeta = 0.75 on each beam's two-particle axial mode, MODEL.md §2.4):
+//  (1) the spectral estimate's linear limit (integrate/spectral_step.hpp: Lanczos on the assembled, mass-scaled
+//      lattice, damping ratio of the top mode) equals the linear limit of the dense step operator
+//      (integrate::measure_stable_step: all 6N dofs, damping exact, spectral radius bisection) within 2 %;
+//  (2) the estimate in force (run.stable_step = "spectral": 0.95 x that linear limit) is SAFE (<= the run-measured
+//      limit) and TIGHT (>= 0.85 x it: the issue asks for 10-20 %); dt = auto is safe;
+//  (3) the lattice bound (run.stable_step = "bound", BeamSet::stability) is safe and not absurdly conservative
+//      (>= 0.25 x measured; a particle with ~5 beams has lattice modes ~sqrt(5/2) faster than a two-particle mode);
+//  (4) a step just above the measured limit is caught by the InstabilityGuard with a finite last good state.
+// Reference (independent of the estimates): the actual limit dt_run is measured by bisection on dt of short runs
 //   (3000 steps) of the real integrator from a randomly perturbed state (unstable = the perturbation grew by
 //   > 1e3 or went non-finite; stable damped runs keep at most the rigid-body part of the perturbation); it is
-//   cross-checked against integrate::measure_stable_step (linearised step operator, spectral radius bisection).
+//   cross-checked against integrate::measure_stable_step.
 // Tolerances: bisection to 2^-14 relative; the run-based and linearised limits agree within 2 % (the run-based
 //   test cannot see growth slower than 1e3 over 3000 steps, i.e. |lambda| - 1 < 2.3e-3, which near the limit is
-//   a fraction of a percent in dt). "Not absurdly conservative": estimate >= 0.25 x measured (the lattice modes
-//   of a particle with ~5 beams are ~sqrt(5/2) faster than a two-particle mode and carry more damping: MODEL.md §6
-//   expects ~2x). "Just above": 1.05 x dt_run, where the growth per step is already large; the guard checks
-//   every 100 steps.
+//   a fraction of a percent in dt). (1): 2 %, because the spectral estimate takes the damping ratio of the top
+//   undamped mode as a Rayleigh quotient (exact for proportional damping; the per-group betas make it nearly so)
+//   and the dense reference is a bisection on a finite-difference linearisation (1e-7 steps). "Just above":
+//   1.05 x dt_run, where the growth per step is already large; the guard checks every 100 steps.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
@@ -32,6 +29,7 @@
 #include "core/rng.hpp"
 #include "floe/floe_fixtures.hpp"
 #include "integrate/simulation.hpp"
+#include "integrate/spectral_step.hpp"
 
 using namespace ridgedem;
 using namespace ridgedem::verify::floe;
@@ -62,8 +60,10 @@ double amplitude(const ParticleState& s) {
   return a;
 }
 
-integrate::SimulationParams params(double dt, bool guard) {
+integrate::SimulationParams params(double dt, bool guard,
+                                   integrate::StepEstimate method = integrate::StepEstimate::spectral) {
   integrate::SimulationParams p;
+  p.step_estimate = method;
   p.dt = dt;
   p.allow_unstable = true;
   p.initial_velocity_half_step = true;
@@ -91,7 +91,9 @@ TEST_CASE("floe lattice: damped stable-step estimate vs measured limit; guard ab
     integrate::System sys0 = lattice(seed);
     const std::size_t n = sys0.state.size();
     integrate::Simulation probe(std::move(sys0), params(1e-9, false));
-    const double est = probe.stable_step().dt_crit;
+    const integrate::StableStep st = probe.stable_step();
+    const double est = st.dt_crit;
+    REQUIRE(st.method == integrate::StepEstimate::spectral);
     // Run-based bisection.
     double lo = 0.1 * est, hi = 4.0 * est;
     REQUIRE_FALSE(grows(seed, lo));
@@ -101,25 +103,36 @@ TEST_CASE("floe lattice: damped stable-step estimate vs measured limit; guard ab
       (grows(seed, mid) ? hi : lo) = mid;
     }
     const double dt_run = 0.5 * (lo + hi);
-    // Linearised cross-check.
+    // Linearised cross-check (dense) and the spectral estimate's own linear limit.
     integrate::System sys1 = lattice(seed);
     auto* beams = dynamic_cast<bonds::BeamSet*>(sys1.terms[0].get());
     ForceContext ctx;
     const auto meas = integrate::measure_stable_step(
         sys1.state, [&](ParticleState& s) { beams->accumulate(ctx, s); }, 1e-7, 1e-7, 4.0 * est);
-    std::printf("seed %llu: %zu cells; estimate %.4e s (%s, omega %.4g, zeta %.3f); run-measured %.4e s; "
-                "linearised %.4e s (omega_max %.4g); estimate/measured = %.3f\n",
-                static_cast<unsigned long long>(seed), n, est, probe.stable_step().where.c_str(),
-                probe.stable_step().omega, probe.stable_step().zeta, dt_run, meas.dt_crit, meas.omega_max,
-                est / dt_run);
+    Linearisation lin;
+    beams->add_linearisation(sys1.state, lin);
+    const integrate::SpectralStep sp = integrate::spectral_stable_step(sys1.state, lin);
+    std::printf("seed %llu: %zu cells; estimate %.4e s (%s); spectral linear limit %.4e s (omega %.4g, zeta %.3f, "
+                "%d Lanczos steps); run-measured %.4e s; dense linearised %.4e s (omega_max %.4g); bound %.4e s; "
+                "estimate/measured = %.3f, bound/measured = %.3f\n",
+                static_cast<unsigned long long>(seed), n, est, st.where.c_str(), sp.dt_crit, sp.omega, sp.zeta,
+                sp.iterations, dt_run, meas.dt_crit, meas.omega_max, st.dt_bound, est / dt_run,
+                st.dt_bound / dt_run);
     CHECK(std::abs(meas.dt_crit / dt_run - 1.0) < 0.02);
-    const double dt_auto = probe.stable_step().dt_crit * integrate::SimulationParams{}.dt_safety;
+    CHECK(std::abs(sp.dt_crit / meas.dt_crit - 1.0) < 0.02);                  // (1)
+    CHECK(std::abs(sp.omega / meas.omega_max - 1.0) < 1e-3);                  // (1): the Ritz value itself
+    const double dt_auto = est * integrate::SimulationParams{}.dt_safety;
     std::printf("  dt_auto (%.2f x estimate) / measured = %.3f\n", integrate::SimulationParams{}.dt_safety,
                 dt_auto / dt_run);
-    CHECK(dt_auto <= dt_run);      // the automatic step is safe
-    CHECK(est <= dt_run);          // the estimate itself (the refusal threshold for a given dt) is safe
-    CHECK(est >= 0.25 * dt_run);   // not absurdly conservative
-    // Just above the measured limit: the guard must throw, with a finite last good state.
+    CHECK(dt_auto <= dt_run);      // (2) the automatic step is safe
+    CHECK(est <= dt_run);          // (2) the estimate itself (the refusal threshold for a given dt) is safe
+    CHECK(est >= 0.85 * dt_run);   // (2) and tight
+    integrate::System sys3 = lattice(seed);
+    integrate::Simulation bound_probe(std::move(sys3), params(1e-9, false, integrate::StepEstimate::bound));
+    CHECK(bound_probe.stable_step().dt_crit == st.dt_bound);  // (3) the same bound either way
+    CHECK(st.dt_bound <= dt_run);
+    CHECK(st.dt_bound >= 0.25 * dt_run);
+    // (4) Just above the measured limit: the guard must throw, with a finite last good state.
     integrate::System sys2 = lattice(seed);
     integrate::Simulation sim(std::move(sys2), params(1.05 * dt_run, true));
     bool caught = false;
