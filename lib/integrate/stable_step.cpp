@@ -14,12 +14,13 @@
 namespace ridgedem::integrate {
 
 // The spectral estimate is this fraction of the linear limit of the assembled system at the state given. The
-// run's limit, measured by bisection (scripts/critical-step), against that linear limit at t = 0: cases/mini
-// -2.2 % (stable end of a 3 % bracket: 2.63e-4 s stable, 2.72e-4 unstable, linear limit 2.69e-4), cases/lab/S1
-// +0.2 % (2.58e-4 stable, linear 2.576e-4). What the linearisation leaves out (the geometric stiffness of the
-// prestress, the contacts' lever arms, contacts that open during the run) is within a few per cent; 0.95 keeps the
-// estimate below every measured stable step (validation/stability/README.md) and within 10 % of it.
-constexpr double kSpectralMargin = 0.95;
+// run's limit, measured by bisection (scripts/critical-step, stable end of a 2 % bracket), against that linear
+// limit at t = 0: cases/mini 0.978 (0.1 s window), cases/lab/S1 1.000 (0.1 s) and 0.978 on a reduced S1 floe over
+// 0.3 s, a reduced S4 floe 0.969 (0.1 s) — longer windows see slower-growing modes, and what the linearisation
+// leaves out (the geometric stiffness of the prestress, the contacts' lever arms, contacts that open during the
+// run) lowers the limit by a few per cent. 0.9 keeps the estimate below every measured stable step
+// (validation/stability/README.md) with >= 7 % to spare and within 10 % of it.
+constexpr double kSpectralMargin = 0.9;
 
 double critical_step(double omega, double zeta) {
   if (!(omega > 0.0)) return std::numeric_limits<double>::infinity();

@@ -6,7 +6,7 @@
 //  (1) the spectral estimate's linear limit (integrate/spectral_step.hpp: Lanczos on the assembled, mass-scaled
 //      lattice, damping ratio of the top mode) equals the linear limit of the dense step operator
 //      (integrate::measure_stable_step: all 6N dofs, damping exact, spectral radius bisection) within 2 %;
-//  (2) the estimate in force (run.stable_step = "spectral": 0.95 x that linear limit) is SAFE (<= the run-measured
+//  (2) the estimate in force (run.stable_step = "spectral": 0.9 x that linear limit) is SAFE (<= the run-measured
 //      limit) and TIGHT (>= 0.85 x it: the issue asks for 10-20 %); dt = auto is safe;
 //  (3) the lattice bound (run.stable_step = "bound", BeamSet::stability) is safe and not absurdly conservative
 //      (>= 0.25 x measured; a particle with ~5 beams has lattice modes ~sqrt(5/2) faster than a two-particle mode);
