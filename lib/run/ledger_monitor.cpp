@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "run/instability_report.hpp"
 
 namespace ridgedem::run {
 namespace {
@@ -39,7 +40,8 @@ Action LedgerMonitor::after_step(const integrate::Simulation& sim, io::RunRecord
     m << "instability at t = " << sim.time() << " s (step " << sim.step_index() << ", dt = " << sim.dt()
       << " s): the energy ledger drifted by " << 100.0 * c << " % of the energy put in (run.ledger_tolerance = "
       << 100.0 * tol_ << " %); an explicit step beyond the stability limit makes up energy that fracture can "
-         "absorb without a runaway — reduce run.dt";
+         "absorb without a runaway — reduce run.dt; "
+      << instability_report(sim);
     throw InstabilityError(m.str());
   }
   return Action::none;
