@@ -21,9 +21,9 @@ threads_by_scale: {lab: 1, full: 8}
 chunk_wall_s: 2400
 runs:
   # Lab scale, sets S1-S4 of P Table 1, five repeats each (P Sec. 2.2.1), pushed 10 m (the lab cases' end).
-  # S4 (E = 368 MPa on 0.072 m cells) is refused at the paper's dt = 2e-5 s by ridgedem's stable-step estimate
-  # (dt_crit = 1.84e-5 s, beam lattice, binary e347b1c): its runs use dt = 1.5e-5 s (0.81 dt_crit) [I]; likewise
-  # its full-scale twin (cells 1.0 h: dt_crit = 3.85e-5 s < the scaled 6.32e-5 s) uses dt = 3.0e-5 s [I].
+  # Every run at the paper's step: 2e-5 s at lab scale, 2e-5 x sqrt(10) = 6.32e-5 s at full scale (the cases' own
+  # step). S4 runs it since the spectral stable-step estimate (lab 3.22e-5 s, full 6.85e-5 s; cases/README.md
+  # "Time steps"); under the lattice bound of binary e347b1c (1.84e-5 / 3.85e-5 s) they had used 1.5e-5 / 3.0e-5 s.
   ls-S1-s1: {set: S1, scale: lab, case: cases/lab/S1/case.toml, lambda: 1, seed: 1, set_opts: [], fidelity: paper, delta_end: 10.0}
   ls-S1-s2: {set: S1, scale: lab, case: cases/lab/S1/case.toml, lambda: 1, seed: 2, set_opts: [], fidelity: paper, delta_end: 10.0}
   ls-S1-s3: {set: S1, scale: lab, case: cases/lab/S1/case.toml, lambda: 1, seed: 3, set_opts: [], fidelity: paper, delta_end: 10.0}
@@ -39,11 +39,11 @@ runs:
   ls-S3-s3: {set: S3, scale: lab, case: cases/lab/S3/case.toml, lambda: 1, seed: 3, set_opts: [], fidelity: paper, delta_end: 10.0}
   ls-S3-s4: {set: S3, scale: lab, case: cases/lab/S3/case.toml, lambda: 1, seed: 4, set_opts: [], fidelity: paper, delta_end: 10.0}
   ls-S3-s5: {set: S3, scale: lab, case: cases/lab/S3/case.toml, lambda: 1, seed: 5, set_opts: [], fidelity: paper, delta_end: 10.0}
-  ls-S4-s1: {set: S4, scale: lab, case: cases/lab/S4/case.toml, lambda: 1, seed: 1, set_opts: ["run.dt=1.5e-05"], fidelity: paper, delta_end: 10.0}
-  ls-S4-s2: {set: S4, scale: lab, case: cases/lab/S4/case.toml, lambda: 1, seed: 2, set_opts: ["run.dt=1.5e-05"], fidelity: paper, delta_end: 10.0}
-  ls-S4-s3: {set: S4, scale: lab, case: cases/lab/S4/case.toml, lambda: 1, seed: 3, set_opts: ["run.dt=1.5e-05"], fidelity: paper, delta_end: 10.0}
-  ls-S4-s4: {set: S4, scale: lab, case: cases/lab/S4/case.toml, lambda: 1, seed: 4, set_opts: ["run.dt=1.5e-05"], fidelity: paper, delta_end: 10.0}
-  ls-S4-s5: {set: S4, scale: lab, case: cases/lab/S4/case.toml, lambda: 1, seed: 5, set_opts: ["run.dt=1.5e-05"], fidelity: paper, delta_end: 10.0}
+  ls-S4-s1: {set: S4, scale: lab, case: cases/lab/S4/case.toml, lambda: 1, seed: 1, set_opts: [], fidelity: paper, delta_end: 10.0}
+  ls-S4-s2: {set: S4, scale: lab, case: cases/lab/S4/case.toml, lambda: 1, seed: 2, set_opts: [], fidelity: paper, delta_end: 10.0}
+  ls-S4-s3: {set: S4, scale: lab, case: cases/lab/S4/case.toml, lambda: 1, seed: 3, set_opts: [], fidelity: paper, delta_end: 10.0}
+  ls-S4-s4: {set: S4, scale: lab, case: cases/lab/S4/case.toml, lambda: 1, seed: 4, set_opts: [], fidelity: paper, delta_end: 10.0}
+  ls-S4-s5: {set: S4, scale: lab, case: cases/lab/S4/case.toml, lambda: 1, seed: 5, set_opts: [], fidelity: paper, delta_end: 10.0}
   # Full-scale twins (lambda = 10), three repeats per set (P Figs. 6 and A1 show three FS runs for S1 and S4;
   # the same three are listed for S2 and S3 so that Fig. 7 has every set at full scale), pushed 100 m.
   fs-S1-s1: {set: S1-fs, scale: full, case: cases/lab/S1/case.toml, lambda: 10, seed: 1, set_opts: ["ridging.cell_size_ratio=1.0", "ridging.rigid_thickness_max=2.0"], fidelity: paper, delta_end: 100.0}
@@ -55,9 +55,9 @@ runs:
   fs-S3-s1: {set: S3-fs, scale: full, case: cases/lab/S3/case.toml, lambda: 10, seed: 1, set_opts: ["ridging.cell_size_ratio=1.0", "ridging.rigid_thickness_max=2.0"], fidelity: paper, delta_end: 100.0}
   fs-S3-s2: {set: S3-fs, scale: full, case: cases/lab/S3/case.toml, lambda: 10, seed: 2, set_opts: ["ridging.cell_size_ratio=1.0", "ridging.rigid_thickness_max=2.0"], fidelity: paper, delta_end: 100.0}
   fs-S3-s3: {set: S3-fs, scale: full, case: cases/lab/S3/case.toml, lambda: 10, seed: 3, set_opts: ["ridging.cell_size_ratio=1.0", "ridging.rigid_thickness_max=2.0"], fidelity: paper, delta_end: 100.0}
-  fs-S4-s1: {set: S4-fs, scale: full, case: cases/lab/S4/case.toml, lambda: 10, seed: 1, set_opts: ["run.dt=3.0e-05", "ridging.cell_size_ratio=1.0", "ridging.rigid_thickness_max=2.0"], fidelity: paper, delta_end: 100.0}
-  fs-S4-s2: {set: S4-fs, scale: full, case: cases/lab/S4/case.toml, lambda: 10, seed: 2, set_opts: ["run.dt=3.0e-05", "ridging.cell_size_ratio=1.0", "ridging.rigid_thickness_max=2.0"], fidelity: paper, delta_end: 100.0}
-  fs-S4-s3: {set: S4-fs, scale: full, case: cases/lab/S4/case.toml, lambda: 10, seed: 3, set_opts: ["run.dt=3.0e-05", "ridging.cell_size_ratio=1.0", "ridging.rigid_thickness_max=2.0"], fidelity: paper, delta_end: 100.0}
+  fs-S4-s1: {set: S4-fs, scale: full, case: cases/lab/S4/case.toml, lambda: 10, seed: 1, set_opts: ["ridging.cell_size_ratio=1.0", "ridging.rigid_thickness_max=2.0"], fidelity: paper, delta_end: 100.0}
+  fs-S4-s2: {set: S4-fs, scale: full, case: cases/lab/S4/case.toml, lambda: 10, seed: 2, set_opts: ["ridging.cell_size_ratio=1.0", "ridging.rigid_thickness_max=2.0"], fidelity: paper, delta_end: 100.0}
+  fs-S4-s3: {set: S4-fs, scale: full, case: cases/lab/S4/case.toml, lambda: 10, seed: 3, set_opts: ["ridging.cell_size_ratio=1.0", "ridging.rigid_thickness_max=2.0"], fidelity: paper, delta_end: 100.0}
   # Extra full-scale runs with h > 1 m (P Sec. 4, Fig. 7): FS material of S1 (E = 270 MPa, sigma_f = 100 kPa) and
   # S4 (E = 3.68 GPa, sigma_f = 370 kPa), the L/h ratio of S1 kept: L = 60 m / 0.95 m x h = 63.158 h. Chosen
   # thicknesses [I]: S1 ice at h = 1.2, 1.5, 2.0, 2.5, 3.0 m (Fig. 7's axis reaches 3.3 m; the points of the
