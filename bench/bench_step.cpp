@@ -15,6 +15,7 @@
 // step per particle us_per_pstep_<piece> for pose (re-posing the shapes), buoyancy, drag and each
 // System term, plus buoyancy_clip_by_plane: the serial cost of the former buoyancy clip (geometry::clip_by_plane
 // of every free particle crossing the water plane), for comparison; `other` in BM_Step = whole step minus the split sum is the integrator's own work.
+// BM_StableStep times the stable-step estimate (spectral + hints) at the warmed-up state: ms_per_estimate.
 // Run: build/<dir>/bench/bench_step [--benchmark_filter=...]   (threads = 2nd argument)
 #include <benchmark/benchmark.h>
 #include <omp.h>
@@ -161,6 +162,27 @@ void BM_Split(benchmark::State& st) {
 
 }  // namespace
 
+/// The stable-step estimate at the bench state (integrate::Simulation::current_stable_step: the terms' hints, the
+/// linearisation and the Lanczos iteration; lib/MODEL.md §6.2): ms per estimate, and its ratio to one whole step.
+void BM_StableStep(benchmark::State& st) {
+  const int threads = static_cast<int>(st.range(1));
+  omp_set_num_threads(threads);
+  Bench& b = get(static_cast<int>(st.range(0)), threads);
+  double reps = 0, lanczos = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (auto _ : st) {
+    const integrate::StableStep e = b.sim->current_stable_step();
+    benchmark::DoNotOptimize(e.dt_crit);
+    lanczos = e.lanczos_iterations;
+    reps += 1;
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  common_counters(st, b);
+  st.counters["ms_per_estimate"] = 1e3 * wall / reps;
+  st.counters["lanczos_steps"] = lanczos;
+  omp_set_num_threads(omp_get_num_procs());
+}
+
 // Args: scene (0 = small fixture, 1 = S1-like 6 m × 7 m), OpenMP threads.
 BENCHMARK(BM_Step)->Args({0, 1})->Args({0, 2})->Iterations(2000)->Unit(benchmark::kMillisecond)->UseRealTime()
     ->MeasureProcessCPUTime();
@@ -169,6 +191,9 @@ BENCHMARK(BM_Split)->Args({0, 1})->Args({0, 2})->Iterations(500)->Unit(benchmark
 BENCHMARK(BM_Step)->Args({1, 1})->Args({1, 2})->Iterations(100)->Unit(benchmark::kMillisecond)->UseRealTime()
     ->MeasureProcessCPUTime();
 BENCHMARK(BM_Split)->Args({1, 1})->Args({1, 2})->Iterations(30)->Unit(benchmark::kMillisecond)->UseRealTime()
+    ->MeasureProcessCPUTime();
+
+BENCHMARK(BM_StableStep)->Args({1, 1})->Args({1, 2})->Iterations(5)->Unit(benchmark::kMillisecond)->UseRealTime()
     ->MeasureProcessCPUTime();
 
 BENCHMARK_MAIN();
