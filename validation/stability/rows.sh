@@ -1,0 +1,49 @@
+# validation/stability/rows.sh — the rows of the stability map, sourced by measure and estimate (not run).
+# One row per line: set|parameter|value|source|--set overrides (space separated, no spaces inside a value)
+#   source: a case file (relative to the repository root), or pile:NAME = the checkpoint out/pile-NAME.h5 that
+#   make-pile writes (probes continue that one state, scripts/critical-step --from).
+# The reduced scenes (why they stand for the full floe: README.md "Reduced scenes"):
+#   lab S1-S3: a 4 m x 2 m floe (the cases: 20 m x 6 m), same h, cell size, material and push;
+#   lab S4:    2 m x 1 m (S4's cells are 0.072 m: 4x the cells of S1 per area, and a 5x smaller step);
+#   full S1:   40 m x 20 m (the case: 200 m x 60 m), full S4: 20 m x 10 m.
+# Map rows use the reduced lab scene with the floe front touching the rigid floe (ridging.initial_gap_ratio = 0)
+# so that the push loads contacts within the window (the contact panels need them).
+RED_LAB="ridging.floe_length=4.0 ridging.floe_width=2.0"
+RED_LAB4="ridging.floe_length=2.0 ridging.floe_width=1.0"
+RED_FULL1="ridging.floe_length=40.0 ridging.floe_width=20.0"
+RED_FULL4="ridging.floe_length=20.0 ridging.floe_width=10.0"
+TOUCH="ridging.initial_gap_ratio=0.0"
+
+# contact.stiffness "auto" = E / (cell_size_ratio h) (lib/MODEL.md §4.3): the factor rows give it explicitly
+kv() { awk -v f="$1" -v E="$2" -v r="$3" -v h="$4" 'BEGIN { printf "%.6g", f * E / (r * h) }'; }
+
+rows() {
+  local s1=cases/lab/S1/case.toml s4=cases/lab/S4/case.toml
+  # ---- 2. the cases' limits (intact floe at the start; the pile rows continue a rubble pile)
+  echo "S1|case|lab|$s1|"
+  echo "S1|case|lab-reduced|$s1|$RED_LAB"
+  echo "S1|case|lab-reduced-touch|$s1|$RED_LAB $TOUCH"
+  echo "S2|case|lab|cases/lab/S2/case.toml|"
+  echo "S3|case|lab-reduced|cases/lab/S3/case.toml|$RED_LAB"
+  echo "S4|case|lab-reduced|$s4|$RED_LAB4"
+  echo "S1|case|full-reduced|cases/full/S1/case.toml|$RED_FULL1"
+  echo "S4|case|full-reduced|cases/full/S4/case.toml|$RED_FULL4"
+  echo "S1|case|pile|pile:S1|"
+  echo "S4|case|pile|pile:S4|"
+  # ---- 3. the map: one parameter at a time around S1 and S4 (reduced lab scene, front touching)
+  local set file red h E
+  for set in S1 S4; do
+    if [ $set = S1 ]; then file=$s1 red=$RED_LAB h=0.095 E=27e6; else file=$s4 red=$RED_LAB4 h=0.048 E=368e6; fi
+    for z in 0.0 0.25 0.75 1.5; do echo "$set|damping_ratio|$z|$file|$red $TOUCH ice.damping_ratio=$z"; done
+    for f in 0.1 0.3 1 3 10; do
+      echo "$set|contact_stiffness_factor|$f|$file|$red $TOUCH contact.stiffness=$(kv $f $E 1.5 $h)"
+    done
+    for r in 1.0 1.5 2.0 3.0; do echo "$set|cell_size_ratio|$r|$file|$red $TOUCH ridging.cell_size_ratio=$r"; done
+  done
+  for set in S1 S4; do
+    if [ $set = S1 ]; then file=$s1 red=$RED_LAB h=0.095; else file=$s4 red=$RED_LAB4 h=0.048; fi
+    # E of the four sets (24, 27, 64, 368 MPa) on this set's geometry; k_V = "auto" follows E
+    for e in 24e6 27e6 64e6 368e6; do echo "$set|E|$e|$file|$red $TOUCH ice.E=$e"; done
+    for zc in 0.0 0.3 1.0; do echo "$set|contact_damping_ratio|$zc|$file|$red $TOUCH contact.damping_ratio=$zc"; done
+  done
+}
