@@ -338,6 +338,26 @@ void Simulation::run_guard() {
 
 void Simulation::check() { run_guard(); }
 
+void Simulation::change_step(double dt) {
+  if (!(dt > 0.0) || !std::isfinite(dt)) throw InputError("run.dt", num(dt), "must be a positive number of seconds");
+  if (dt == dt_) return;
+  ParticleState& s = sys_->state;
+  const double shift = 0.5 * (dt_ - dt);  // v^{n-1/2, new} = v^{n-1/2, old} + (dt_old - dt_new)/2 F^n/m
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (!s.is_free(i)) continue;
+    s.v[i] += (shift / s.mass[i]) * s.force[i];
+    ell_[i] += shift * s.torque[i];
+    s.omega[i] = omega_from_l(s.q[i], s.inertia[i], ell_[i]);
+  }
+  dt_ = dt;
+  if (last_good_) {
+    last_good_->state = s;
+    last_good_->checkpoint = checkpoint();
+    for (std::size_t k = 0; k < sys_->terms.size() && k < last_good_->term_histories.size(); ++k)
+      last_good_->term_histories[k] = sys_->terms[k]->save_history();
+  }
+}
+
 SimulationCheckpoint Simulation::checkpoint() const {
   SimulationCheckpoint c;
   c.time = time_;

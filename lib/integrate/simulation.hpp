@@ -35,6 +35,10 @@
 // work_in, drag history, guard history). Re-creating the System exactly (state arrays including force/torque,
 // which hold F^n) and calling the restart constructor continues bit-for-bit: it does NOT re-evaluate forces.
 // Force terms in System::terms with histories must be restored by the caller before that.
+// change_step(dt) after a restart continues with another step from then on (MODEL.md §6): the half-step
+// velocities are re-centred on the new step from the whole-step ones (v^n = v^{n−½} + ½ dt_old F^n/m, then
+// v^{n−½} = v^n − ½ dt_new F^n/m; l likewise), F^n is kept (its lagged-velocity part was evaluated at the old
+// v^{n−½}: an O(dt) one-step kink in damping forces, no more).
 //
 // Instability: every guard.interval steps (and in check()) the InstabilityGuard runs; each passed check
 // snapshots the state, the integrator checkpoint and the System terms' history blobs (last_good()); a failed
@@ -134,6 +138,10 @@ class Simulation {
   const GoodState* last_good() const { return last_good_ ? &*last_good_ : nullptr; }
 
   SimulationCheckpoint checkpoint() const;
+
+  /// Continues with step `dt` from the current state on (see file comment); refreshes last_good(). Throws
+  /// InputError("run.dt") for a non-positive or non-finite dt. The caller validates dt against the estimate.
+  void change_step(double dt);
 
   /// The hydro terms built from environment.water (nullptr when water is disabled).
   const hydro::Buoyancy* buoyancy() const { return buoyancy_; }

@@ -29,9 +29,23 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-/// Keys that may differ between a checkpoint's case and the case of its continuation.
-const std::vector<std::string> kResumeMutable = {"run.duration", "run.threads", "output.checkpoint_every",
-                                                 "output.checkpoint_wall_interval", "output.checkpoint_file"};
+/// Keys that may differ between a checkpoint's case and the case of its continuation: none of them changes the
+/// scene or the state; run.dt (and run.dt_safety for dt = "auto") change the step from the restart on
+/// (Simulation::change_step, lib/MODEL.md §6), run.allow_unstable and run.ledger_tolerance the tests applied to it,
+/// output.xdmf / output.vertices only the final write.
+const std::vector<std::string> kResumeMutable = {
+    "run.duration", "run.threads", "run.dt", "run.dt_safety", "run.allow_unstable", "run.ledger_tolerance",
+    "output.checkpoint_every", "output.checkpoint_wall_interval", "output.checkpoint_file", "output.xdmf",
+    "output.vertices"};
+const char* const kResumeMutableText =
+    "only run.duration, run.threads, run.dt, run.dt_safety, run.allow_unstable, run.ledger_tolerance, "
+    "output.checkpoint_*, output.xdmf and output.vertices";
+
+bool sets_key(const std::vector<std::string>& overrides, const std::string& key) {
+  for (const std::string& o : overrides)
+    if (o.substr(0, o.find('=')) == key) return true;
+  return false;
+}
 
 std::uint64_t new_run_token() {
   std::random_device rd;
@@ -55,8 +69,8 @@ scene::CaseSpec read_spec(const RunOptions& opt, const io::Checkpoint* cp) {
     const std::string key = o.substr(0, o.find('='));
     if (std::find(kResumeMutable.begin(), kResumeMutable.end(), key) == kResumeMutable.end())
       throw InputError(key, o.substr(std::min(o.size(), key.size() + 1)),
-                       "a resumed run continues the checkpoint's case; only run.duration, run.threads and "
-                       "output.checkpoint_* may be set");
+                       std::string("a resumed run continues the checkpoint's case (its scene and state); ") +
+                           kResumeMutableText + " may be set");
   }
   scene::CaseSpec spec = io::read_case_text(cp->case_text, cp->case_source, cp->base_dir, opt.overrides);
   if (!opt.case_path.empty()) {
@@ -64,8 +78,8 @@ scene::CaseSpec read_spec(const RunOptions& opt, const io::Checkpoint* cp) {
     const std::string diff = io::first_difference(spec.values, given.values, kResumeMutable);
     if (!diff.empty())
       throw InputError(diff, "(differs from the checkpoint)",
-                       "a resumed run must continue the same case; only run.duration, run.threads and "
-                       "output.checkpoint_* may change");
+                       std::string("a resumed run must continue the same case; ") + kResumeMutableText +
+                           " may change");
   }
   if (spec.run.duration < cp->sim.time - 0.5 * cp->sim.dt)
     throw InputError("run.duration", fmt(spec.run.duration),
@@ -141,6 +155,10 @@ RunReport run_case(const RunOptions& opt) {
       built.system.terms[i]->restored(built.system.state);
     }
     simopt.emplace(std::move(built.system), params, cp->sim);
+    // A step given at the resume (run.dt, or run.dt_safety with dt = "auto") is the step from now on; it was
+    // resolved and checked against the case's estimate like a new run's (scene::build_scene). Without one the
+    // checkpoint's step continues (bit for bit).
+    if (sets_key(opt.overrides, "run.dt") || sets_key(opt.overrides, "run.dt_safety")) simopt->change_step(params.dt);
   } else {
     simopt.emplace(std::move(built.system), params);
   }
@@ -296,6 +314,9 @@ RunReport run_case(const RunOptions& opt) {
   meta.threads = threads;
   meta.case_source = spec.source;
   for (Observer* o : observers) o->finish(sim, record, meta);
+  // The stable-step estimate at the state this run (or this chunk, on a resume) started from: for a resumed
+  // rubble pile it is the estimate with its contacts (validation/stability/estimate reads it).
+  meta.extra.push_back({"dt_crit_start", sim.stable_step().dt_crit});
   report.wall_time_s = wall();
   // What users colour by in ParaView: each body's floe or ridging group, and the two particles of each beam.
   std::vector<std::int32_t> body_floe(sim.system().state.size(), -1), beam_i, beam_j;

@@ -23,7 +23,7 @@ namespace ridgedem::run {
 
 struct RunOptions {
   std::string case_path;               ///< case file; may be empty when resuming (the checkpoint holds the case)
-  std::vector<std::string> overrides;  ///< "section.key=value"; on resume only run.duration, run.threads, output.checkpoint_*
+  std::vector<std::string> overrides;  ///< "section.key=value"; on resume only the keys of `ridgedem run --help` (run.duration, run.threads, run.dt, ...)
   std::string out_path;                ///< RESULT.h5; on resume "" = the checkpoint's result name beside the checkpoint
   std::string resume_path;             ///< checkpoint to continue from ("" = fresh run)
   std::string checkpoint_path;         ///< "" = output.checkpoint_file, the resumed file, or RESULT.checkpoint.h5

@@ -24,6 +24,10 @@
 //      --threads and run.threads) are refused with the key named and nothing written.
 //  (4) A resume that changes the case (other than run.duration / threads / checkpoint settings) is refused with
 //      the key named.
+//  (8) A resume may change the step (run.dt, lib/MODEL.md §6): at half the step from t = 0.1 s it runs to the end
+//      in 100 + 400 steps, stays finite, and ends within a few times the two steps' own difference of the
+//      uninterrupted runs at either step (tolerance below); a step above the estimate without
+//      run.allow_unstable and a key that is not safe at a restart (output.snapshot_interval) are refused by name.
 // Reference: an uninterrupted run of the same case (the oracle is the code itself: restart must be exact).
 // Tolerance: none — equality of doubles (==), since checkpoints store IEEE float64 and the Simulation's
 // restart does not re-evaluate forces.
@@ -331,6 +335,54 @@ TEST_CASE("a resume must continue the same case", "[io][checkpoint]") {
   const auto r4 = run::run_case(o4);
   REQUIRE(r4.status == run::RunReport::Status::completed);
   CHECK(r4.steps == 350);
+}
+
+TEST_CASE("a resume may continue with another step", "[io][checkpoint]") {
+  TempDir d;
+  const std::string c = write_case(d, kCase);
+  const std::string coarse = d.file("coarse.h5"), fine = d.file("fine.h5");
+  REQUIRE(run::run_case(options(c, coarse)).status == run::RunReport::Status::completed);
+  REQUIRE(run::run_case(options(c, fine, {"run.dt=5e-4"})).status == run::RunReport::Status::completed);
+  const std::string out = d.file("run.h5");
+  auto o = options(c, out);
+  o.interrupt_after_steps = 100;
+  const auto r1 = run::run_case(o);
+  REQUIRE(r1.status == run::RunReport::Status::unfinished);
+
+  for (const std::string& bad : {std::string("output.snapshot_interval=0"), std::string("run.dt=0.5")}) {
+    auto ob = options("", out, {bad});
+    ob.resume_path = r1.checkpoint_path;
+    try {
+      run::run_case(ob);
+      FAIL("accepted " << bad);
+    } catch (const InputError& e) {
+      CHECK(e.key == bad.substr(0, bad.find('=')));
+    }
+  }
+  CHECK_FALSE(fs::exists(out));
+
+  auto o2 = options("", out, {"run.dt=5e-4"});
+  o2.resume_path = r1.checkpoint_path;
+  const auto r2 = run::run_case(o2);
+  REQUIRE(r2.status == run::RunReport::Status::completed);
+  CHECK(r2.dt == 5e-4);
+  CHECK(r2.steps == 100 + 400);
+  const auto a = datasets(out), ref_c = datasets(coarse), ref_f = datasets(fine);
+  const auto &x = a.at("/snapshots/6/x"), &xc = ref_c.at("/snapshots/6/x"), &xf = ref_f.at("/snapshots/6/x");
+  REQUIRE(x.size() == xc.size());
+  // Tolerance: the resumed run is the coarse run to t = 0.1 s and a fine one after it, so at t = 0.3 s it lies
+  // between the two up to their own difference (second order: |xc - xf| ~ dt^2); 3x that plus 1e-12 m allows
+  // for the step change's one-step kink (measured: off = 1.2e-6 m, spread 9.9e-6 m). Without the re-centred
+  // half-step velocities the kink is first order: off = 1.2e-4 m (checked once with the shift set to 0).
+  double spread = 0.0, off = 0.0;
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    REQUIRE(std::isfinite(x[k]));
+    spread = std::max(spread, std::abs(xc[k] - xf[k]));
+    off = std::max(off, std::min(std::abs(x[k] - xc[k]), std::abs(x[k] - xf[k])));
+  }
+  INFO("spread " << spread << " m, off " << off << " m");
+  CHECK(spread > 0.0);
+  CHECK(off <= 3.0 * spread + 1e-12);
 }
 
 TEST_CASE("force-term histories are checkpointed and restored", "[io][checkpoint]") {
