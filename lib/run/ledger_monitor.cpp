@@ -30,14 +30,32 @@ double LedgerMonitor::closure(const integrate::Simulation& sim, const io::RunRec
   return (e.stored() + e.dissipated() - e.work_in - H0) / put_in;
 }
 
+void LedgerMonitor::rebase(const integrate::Simulation& sim) {
+  const EnergyLedger e = sim.ledger();
+  rebased_ = true;
+  H0_ = e.stored() + e.dissipated() - e.work_in;
+  S0_ = std::abs(e.kinetic) + std::abs(e.beam_elastic) + std::abs(e.contact_elastic);
+  W0_ = e.work_in;
+}
+
+double LedgerMonitor::tested(const integrate::Simulation& sim, const io::RunRecord& r) const {
+  if (!rebased_) return closure(sim, r);
+  const EnergyLedger e = sim.ledger();
+  const double put_in = e.work_in - W0_ + S0_;
+  const double floor = 1e-9 * (std::abs(e.gravity_potential) + std::abs(e.buoyancy_potential));
+  if (!(put_in > floor)) return std::numeric_limits<double>::quiet_NaN();
+  return (e.stored() + e.dissipated() - e.work_in - H0_) / put_in;
+}
+
 Action LedgerMonitor::after_step(const integrate::Simulation& sim, io::RunRecord& r) {
   if (tol_ <= 0.0 || interval_ <= 0 || sim.step_index() % interval_ != 0) return Action::none;
-  const double c = closure(sim, r);
+  const double c = tested(sim, r);
   if (std::isfinite(c) && c > tol_) {
     std::ostringstream m;
     m.precision(3);
     m << "instability at t = " << sim.time() << " s (step " << sim.step_index() << ", dt = " << sim.dt()
-      << " s): the energy ledger drifted by " << 100.0 * c << " % of the energy put in (run.ledger_tolerance = "
+      << " s): the energy ledger drifted by " << 100.0 * c << " % of the energy put in"
+      << (rebased_ ? " since the step changed" : "") << " (run.ledger_tolerance = "
       << 100.0 * tol_ << " %); an explicit step beyond the stability limit makes up energy that fracture can "
          "absorb without a runaway — reduce run.dt";
     throw InstabilityError(m.str());

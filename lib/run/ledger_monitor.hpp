@@ -8,6 +8,11 @@
 // drifts (cases/mini at 6.5e-4 s: 172 % of the work in; tolerance and its reason: lib/MODEL.md §6). Checked every `interval` steps once the energy put in
 // exceeds `floor`; a closure above `tolerance` throws InstabilityError (the run stops with its last good state).
 // Energy made up is positive drift; negative drift (numerical dissipation) is reported, never refused.
+// rebase(sim): from then on the test measures from that state instead of t = 0 — H(0), S_0 and work_in(0)
+// replaced by H, S and work_in now. run_case calls it when a resume changes the step (lib/MODEL.md §6): the new
+// step's made-up energy is judged against what is put in after the change, not diluted by the run's history
+// (a rubble pile pushed for 40 s has taken in ~200x the work of a 0.1 s probe). /meta/ledger_closure stays the
+// whole run's.
 #pragma once
 #include <cstdint>
 
@@ -23,10 +28,17 @@ class LedgerMonitor final : public Observer {
 
   /// The closure at the current state from the record's first series row (NaN before there is energy put in).
   static double closure(const integrate::Simulation& sim, const io::RunRecord& r);
+  /// Measure the test's drift from the current state of `sim` on (see file comment).
+  void rebase(const integrate::Simulation& sim);
 
  private:
+  /// The drift the test applies: closure() or, after rebase(), the same from the rebased state.
+  double tested(const integrate::Simulation& sim, const io::RunRecord& r) const;
+
   double tol_;
   std::int64_t interval_;
+  bool rebased_ = false;
+  double H0_ = 0.0, S0_ = 0.0, W0_ = 0.0;  ///< H, S and work_in at rebase() [J]
 };
 
 }  // namespace ridgedem::run

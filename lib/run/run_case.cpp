@@ -134,6 +134,7 @@ RunReport run_case(const RunOptions& opt) {
   const std::uint64_t hash = scene_hash(built.system);
   const integrate::SimulationParams params = scene::simulation_params(spec, built);  // the resolved step
   std::optional<integrate::Simulation> simopt;
+  bool step_changed = false;
   if (cp) {
     ParticleState& s = built.system.state;
     if (cp->state.size() != s.size())
@@ -158,7 +159,9 @@ RunReport run_case(const RunOptions& opt) {
     // A step given at the resume (run.dt, or run.dt_safety with dt = "auto") is the step from now on; it was
     // resolved and checked against the case's estimate like a new run's (scene::build_scene). Without one the
     // checkpoint's step continues (bit for bit).
-    if (sets_key(opt.overrides, "run.dt") || sets_key(opt.overrides, "run.dt_safety")) simopt->change_step(params.dt);
+    step_changed = (sets_key(opt.overrides, "run.dt") || sets_key(opt.overrides, "run.dt_safety")) &&
+                   params.dt != cp->sim.dt;
+    if (step_changed) simopt->change_step(params.dt);
   } else {
     simopt.emplace(std::move(built.system), params);
   }
@@ -180,6 +183,7 @@ RunReport run_case(const RunOptions& opt) {
   ProgressReporter progress(opt.progress, duration, describers);
   // The ledger monitor checks on the guard's schedule, after the sampler has taken the run's first row.
   LedgerMonitor ledger(spec.run.ledger_tolerance, integrate::GuardParams{}.interval);
+  if (step_changed) ledger.rebase(sim);  // the new step's drift from the change on (ledger_monitor.hpp)
   std::vector<Observer*> observers;
   for (const auto& o : so.observers) observers.push_back(o.get());
   observers.push_back(&sampler);

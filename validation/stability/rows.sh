@@ -1,5 +1,6 @@
 # validation/stability/rows.sh — the rows of the stability map, sourced by measure and estimate (not run).
-# One row per line: set|parameter|value|source|--set overrides (space separated, no spaces inside a value)
+# One row per line: set|parameter|value|source|--set overrides (space separated, no spaces inside a value;
+#   WINDOW=S among them: this row's probe window, default measure's --window)
 #   source: a case file (relative to the repository root), or pile:NAME = the checkpoint out/pile-NAME.h5 that
 #   make-pile writes (probes continue that one state, scripts/critical-step --from).
 # The reduced scenes (why they stand for the full floe: README.md "Reduced scenes"):
@@ -30,6 +31,10 @@ rows() {
   echo "S4|case|full-reduced|cases/full/S4/case.toml|$RED_FULL4"
   echo "S1|case|pile|pile:S1|"
   echo "S4|case|pile|pile:S4|"
+  # the window: the same scenes over 0.3 s (3x) must give the same bracket
+  echo "S1|case|lab-reduced-window0.3|$s1|$RED_LAB WINDOW=0.3"
+  echo "S1|case|pile-window0.3|pile:S1|WINDOW=0.3"
+  echo "S4|case|lab-reduced-window0.3|$s4|$RED_LAB4 WINDOW=0.3"
   # ---- 3. the map: one parameter at a time around S1 and S4 (reduced lab scene, front touching)
   local set file red h E
   for set in S1 S4; do
@@ -46,4 +51,8 @@ rows() {
     for e in 24e6 27e6 64e6 368e6; do echo "$set|E|$e|$file|$red $TOUCH ice.E=$e"; done
     for zc in 0.0 0.3 1.0; do echo "$set|contact_damping_ratio|$zc|$file|$red $TOUCH contact.damping_ratio=$zc"; done
   done
+  # ---- the expensive cases last: the whole lab floes of S3 and S4, the whole full-scale S1 floe
+  echo "S3|case|lab|cases/lab/S3/case.toml|"
+  echo "S1|case|full|cases/full/S1/case.toml|"
+  echo "S4|case|lab|$s4|"
 }

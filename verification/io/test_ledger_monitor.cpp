@@ -6,6 +6,9 @@
 // run completes without a word, which is the defect this guards against. At 2.4e-4 s (2.1x the auto step, still
 // stable: its ledger drifts only negatively) the run completes with the default tolerance (10 %) and its /meta
 // ledger_closure is not positive beyond round-off. Reference: the energy ledger itself (H = stored + dissipated − work_in must stay constant).
+// Claim (step changed at a resume, lib/MODEL.md §6): cases/mini pushed for 1 s at 1e-4 s (its front in contact)
+// and resumed at 3.2e-4 s is stopped within 0.1 s by the drift measured since the change (the message says so);
+// resumed at 2.0e-4 s (below the limit of 2.6e-4 s measured for such a pile, validation/stability) it completes.
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
@@ -53,5 +56,38 @@ TEST_CASE("an unstable lattice that fracture caps is stopped by its ledger", "[i
   INFO("ledger closure " << closure);
   CHECK(closure < 1e-3);  // stable and damped: the ledger loses energy (numerical dissipation), it makes none up
   CHECK(closure > -0.05);  // numerical dissipation of the damped lattice: a few per cent at most
+  fs::remove_all(dir);
+}
+
+TEST_CASE("a step changed at a resume is judged from the change on", "[io][stability]") {
+  const fs::path dir = fs::temp_directory_path() / ("ridgedem_ledger_resume_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  run::RunOptions o;
+  o.case_path = std::string(RIDGEDEM_SOURCE_DIR) + "/cases/mini/case.toml";
+  o.overrides = {"run.dt=1e-4", "output.snapshot_interval=0", "output.checkpoint_wall_interval=0"};
+  o.out_path = (dir / "pile.h5").string();
+  o.threads = 2;
+  o.interrupt_after_steps = 10000;  // t = 1 s, delta = 0.2 m
+  const auto pushed = run::run_case(o);
+  REQUIRE(pushed.status == run::RunReport::Status::unfinished);
+  for (const std::string dt : {"3.2e-4", "2.0e-4"}) {
+    fs::copy_file(pushed.checkpoint_path, dir / "probe.checkpoint.h5", fs::copy_options::overwrite_existing);
+    run::RunOptions r;
+    r.resume_path = (dir / "probe.checkpoint.h5").string();
+    r.out_path = (dir / "probe.h5").string();
+    r.overrides = {"run.dt=" + dt, "run.allow_unstable=true", "run.duration=1.1"};
+    r.threads = 2;
+    const auto probe = run::run_case(r);
+    INFO("dt " << dt << ": " << probe.message);
+    if (dt == "3.2e-4") {
+      REQUIRE(probe.status == run::RunReport::Status::unstable);
+      CHECK(probe.message.find("since the step changed") != std::string::npos);
+    } else {
+      CHECK(probe.status == run::RunReport::Status::completed);
+    }
+    fs::remove(dir / "probe.h5");
+    fs::remove(dir / "probe.checkpoint.unstable.h5");
+  }
   fs::remove_all(dir);
 }
