@@ -1,9 +1,9 @@
 // Rung `io` — the ledger monitor stops a run whose lattice is unstable but breaks itself (run/ledger_monitor.hpp).
 //
-// Claim: cases/mini (257 particles, beams with cohesive softening) at dt = 3.2e-4 s — about 2.8x its auto step and
-// beyond the measured limit — is stopped as unstable within its first 100 steps (the ledger makes up ~60 % of
+// Claim: cases/mini (257 particles, beams with cohesive softening) at dt = 3.2e-4 s — about 2.8x its former auto step
+// (1.13e-4 s, lattice bound; 1.65x today's 1.94e-4 s) and beyond the measured limit (2.63e-4 s) — is stopped as unstable within its first 100 steps (the ledger makes up ~60 % of
 // the energy put in) although no particle runs away; with the monitor off (run.ledger_tolerance = 0) the same
-// run completes without a word, which is the defect this guards against. At 2.4e-4 s (2.1x the auto step, still
+// run completes without a word, which is the defect this guards against. At 2.4e-4 s (2.1x the former auto step, still
 // stable: its ledger drifts only negatively) the run completes with the default tolerance (10 %) and its /meta
 // ledger_closure is not positive beyond round-off. Reference: the energy ledger itself (H = stored + dissipated − work_in must stay constant).
 // Claim (step changed at a resume, lib/MODEL.md §6): cases/mini pushed for 1 s at 1e-4 s (its front in contact)
@@ -42,6 +42,12 @@ TEST_CASE("an unstable lattice that fracture caps is stopped by its ledger", "[i
   const auto unstable = run_mini(dir / "a.h5", "3.2e-4");
   REQUIRE(unstable.status == run::RunReport::Status::unstable);
   CHECK(unstable.message.find("energy ledger drifted") != std::string::npos);
+  // What went unstable and where (run/instability_report.hpp): the particle moving most against its bonded
+  // neighbours (a lattice mode: it still has its beams) and the estimate's limiting mode at that state.
+  INFO(unstable.message);
+  CHECK(unstable.message.find("largest motion relative to its bonded neighbours at particle") != std::string::npos);
+  CHECK(unstable.message.find(" 0 unbroken beams") == std::string::npos);
+  CHECK(unstable.message.find("the estimate at this state: spectral") != std::string::npos);
   CHECK(unstable.steps <= 100);
   CHECK_FALSE(fs::exists(dir / "a.h5"));
 

@@ -1,5 +1,5 @@
-# ridgedem analyze (ridgedem 0.1.0, commit cfc7fb086573): ridgedem analyze h0.065-s1/result.h5 h0.065-s2/result.h5 --out analysis/h0.065 --phase-window 0.2 --slope-interval 0.4 --phase-start 0.8
+# ridgedem analyze (ridgedem 0.1.0, commit d56160ef133a): ridgedem analyze h0.065-s1/result.h5 h0.065-s2/result.h5 --out analysis/h0.065 --phase-window 0.2 --slope-interval 0.4 --phase-start 0.8
 delta_II = 0.8  # [m]
-F_II = 88.43272341  # [N]
-F_II_std = 13.61695943  # [N] over delta
-F_II_std_rep = 4.134306348  # [N] over repeats
+F_II = 88.05268131  # [N]
+F_II_std = 17.25277221  # [N] over delta
+F_II_std_rep = 0.950986132  # [N] over repeats
