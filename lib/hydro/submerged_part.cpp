@@ -6,6 +6,7 @@
 #include <array>
 
 #include "geometry/mass_properties.hpp"
+#include "hydro/prism_part_below.hpp"
 
 namespace ridgedem::hydro {
 
@@ -44,10 +45,17 @@ ShapeFaces shape_faces(const ConvexPolyhedron& body) {
     for (int k = 0; k < m; ++k) p[k] = body.vertex(body.face_vertex(f, k));
     polygon_area_centroid(p.data(), m, body.normal(f), t.area[f], t.centroid[f]);
   }
+  t.prism = geometry::right_prism(body);
   return t;
 }
 
 BodyPartBelow part_below(const ConvexPolyhedron& body, const ShapeFaces& faces, const Vec3& n, double d) {
+  BodyPartBelow out;
+  if (faces.prism && prism_part_below(*faces.prism, n, d, out)) return out;
+  return part_below_clipped(body, faces, n, d);
+}
+
+BodyPartBelow part_below_clipped(const ConvexPolyhedron& body, const ShapeFaces& faces, const Vec3& n, double d) {
   const int nv = body.num_vertices(), nf = body.num_faces();
   std::array<double, ConvexPolyhedron::kMaxVertices> s;
   for (int i = 0; i < nv; ++i) s[i] = n.dot(body.vertex(i)) - d;
