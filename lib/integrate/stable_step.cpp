@@ -14,13 +14,14 @@
 namespace ridgedem::integrate {
 
 // The spectral estimate is this fraction of the linear limit of the assembled system at the state given. The
-// run's limit, measured by bisection (scripts/critical-step, stable end of a 2 % bracket), against that linear
-// limit at t = 0: cases/mini 0.978 (0.1 s window), cases/lab/S1 1.000 (0.1 s) and 0.978 on a reduced S1 floe over
-// 0.3 s, a reduced S4 floe 0.969 (0.1 s) — longer windows see slower-growing modes, and what the linearisation
-// leaves out (the geometric stiffness of the prestress, the contacts' lever arms, contacts that open during the
-// run) lowers the limit by a few per cent. 0.9 keeps the estimate below every measured stable step
-// (validation/stability/README.md) with >= 7 % to spare and within 10 % of it.
-constexpr double kSpectralMargin = 0.9;
+// run's limit, measured by bisection (scripts/critical-step, stable end of a <= 3 % bracket; validation/stability),
+// against that linear limit at t = 0: 0.97-1.01 on lab S1 (whole floe and three reduced tessellations, 0.1-1 s
+// windows), S2 and S3, 0.977 on a reduced full-scale S1 floe, 0.978 on cases/mini, 0.91 on a reduced S4 floe
+// (0.3 s) and 0.90 on it with ice.damping_ratio = 1.5. What the linearisation leaves out (the geometric stiffness of
+// the prestress, the contacts' lever arms, contacts that open during the run; for damping that is not
+// proportional, a slower mode with more damping) lowers the limit by up to 10 %. At 0.85 the estimate is 0.81-0.95
+// of the measured stable step over all 56 rows of the map (validation/stability/map.csv), never above it.
+constexpr double kSpectralMargin = 0.85;
 
 double critical_step(double omega, double zeta) {
   if (!(omega > 0.0)) return std::numeric_limits<double>::infinity();

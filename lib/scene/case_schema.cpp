@@ -581,8 +581,8 @@ void run_keys(std::vector<KeyDef>& k) {
     dt.allowed = {"auto"};
     k.push_back(positive(dt));
     KeyDef sf = number("run", "dt_safety", integrate::SimulationParams{}.dt_safety, "", kNone,
-                       "fraction of the stable-step estimate used by dt = \"auto\" (the spectral estimate is 0.9 of "
-                       "the linear limit and 0.90–0.93 of the measured one on tessellated floes, so 0.8 runs at ≈ 0.73 "
+                       "fraction of the stable-step estimate used by dt = \"auto\" (the spectral estimate is 0.85 of "
+                       "the linear limit and 0.81–0.95 of the measured one on tessellated floes, so 0.8 runs at ≈ 0.7 "
                        "of the measured limit; MODEL.md §6.2)");
     sf.min = 0.0;
     sf.min_exclusive = true;

@@ -12,7 +12,7 @@
 // unstable if the strain energy grows by 1e4. Bisection to 1e-4 relative; asserted agreement 1e-2 (near the limit
 // growth per step is ~ 3 (dt/dt_c - 1), so 6000 steps resolve ~1e-3).
 // Also asserted: the damped limit is well below 2/omega (damping matters), and the undamped case gives 2/omega; the
-// spectral estimate of the whole system (the default, MODEL.md §6.2) is safe and within 12 % of the measured limit.
+// spectral estimate of the whole system (the default, MODEL.md §6.2) is safe and within 17 % of the measured limit.
 #include <catch2/catch.hpp>
 #include <limits>
 
@@ -115,13 +115,13 @@ TEST_CASE("damped stable step of a bonded pair: prediction equals measurement", 
     CHECK(dt_set <= dt_meas);
     CHECK(dt_set >= 0.7 * dt_meas);
     // The spectral estimate in force by default (integrate/spectral_step.hpp: Lanczos on the pair's 12 dofs, damping
-    // ratio of the top mode) is 0.9 x the linear limit: safe, and within 0.9 x (1 - 1 % bisection resolution -
+    // ratio of the top mode) is 0.85 x the linear limit: safe, and within 0.85 x (1 - 1 % bisection resolution -
     // 1 % for the Rayleigh-quotient damping ratio) of the measured limit.
     const ForceTerm* terms[] = {&set};
     const integrate::StableStep sp = integrate::estimate_stable_step(s, terms);
     INFO("spectral estimate " << sp.dt_crit << " (" << sp.where << ")");
     CHECK(sp.dt_crit <= dt_meas);
-    CHECK(sp.dt_crit >= 0.88 * dt_meas);
+    CHECK(sp.dt_crit >= 0.83 * dt_meas);
     // Explicit check on both sides.
     CHECK(growth(set, s, 0.97 * dt_pred, 6000, 7) < 1.0);
     CHECK(growth(set, s, 1.03 * dt_pred, 6000, 7) > 1e4);

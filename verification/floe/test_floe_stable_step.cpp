@@ -6,8 +6,8 @@
 //  (1) the spectral estimate's linear limit (integrate/spectral_step.hpp: Lanczos on the assembled, mass-scaled
 //      lattice, damping ratio of the top mode) equals the linear limit of the dense step operator
 //      (integrate::measure_stable_step: all 6N dofs, damping exact, spectral radius bisection) within 2 %;
-//  (2) the estimate in force (run.stable_step = "spectral": 0.9 x that linear limit) is SAFE (<= the run-measured
-//      limit) and TIGHT (>= 0.85 x it: the issue asks for 10-20 %); dt = auto is safe;
+//  (2) the estimate in force (run.stable_step = "spectral": 0.85 x that linear limit) is SAFE (<= the run-measured
+//      limit) and TIGHT (>= 0.8 x it: the issue asks for 10-20 %); dt = auto is safe;
 //  (3) the lattice bound (run.stable_step = "bound", BeamSet::stability) is safe and not absurdly conservative
 //      (>= 0.25 x measured; a particle with ~5 beams has lattice modes ~sqrt(5/2) faster than a two-particle mode);
 //  (4) a step just above the measured limit is caught by the InstabilityGuard with a finite last good state.
@@ -126,7 +126,7 @@ TEST_CASE("floe lattice: damped stable-step estimate vs measured limit; guard ab
                 dt_auto / dt_run);
     CHECK(dt_auto <= dt_run);      // (2) the automatic step is safe
     CHECK(est <= dt_run);          // (2) the estimate itself (the refusal threshold for a given dt) is safe
-    CHECK(est >= 0.85 * dt_run);   // (2) and tight
+    CHECK(est >= 0.8 * dt_run);    // (2) and tight
     integrate::System sys3 = lattice(seed);
     integrate::Simulation bound_probe(std::move(sys3), params(1e-9, false, integrate::StepEstimate::bound));
     CHECK(bound_probe.stable_step().dt_crit == st.dt_bound);  // (3) the same bound either way
