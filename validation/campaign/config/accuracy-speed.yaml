@@ -2,9 +2,10 @@
 # knobs of the step on the reference scene cases/mini (S1 material, h = 0.095 m, 1.5 m ridge length = 2.2 flexural
 # lengths l_c = 0.68 m, pushed 1.6 m at 0.2 m/s; why this scene: validation/accuracy-speed/README.md), paired seeds
 # 1-3 (the same tessellation and edge for every knob of a seed). Knobs (run.dt = "auto" = dt_safety x the spectral
-# estimate, 0.9 x the linear limit): ref 0.5 (the reference: 0.45 x the linear limit, about 0.46 x the measured
-# one), half 0.25 (the reference's own convergence check: half its step), auto 0.8 (the default), f1.0, and bound (run.stable_step = "bound": the auto step before the spectral
-# estimate, 0.8 x the lattice bound, about 0.42 x the linear limit).
+# estimate, 0.85 x the linear limit since c65f137; the first results, README.md, were made at 0.9 x): ref 0.5 (the
+# reference), half 0.25 (the reference's own convergence check: half its step), auto 0.8 (the default), f1.0, and
+# bound (run.stable_step = "bound": the auto step before the spectral estimate, 0.8 x the lattice bound, about
+# 0.42 x the linear limit).
 name: accuracy-speed
 fidelities:
   paper: []
