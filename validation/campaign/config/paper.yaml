@@ -22,8 +22,10 @@ chunk_wall_s: 2400
 runs:
   # Lab scale, sets S1-S4 of P Table 1, five repeats each (P Sec. 2.2.1), pushed 10 m (the lab cases' end).
   # Every run at the paper's step: 2e-5 s at lab scale, 2e-5 x sqrt(10) = 6.32e-5 s at full scale (the cases' own
-  # step). S4 runs it since the spectral stable-step estimate (lab 3.22e-5 s, full 6.85e-5 s; cases/README.md
-  # "Time steps"); under the lattice bound of binary e347b1c (1.84e-5 / 3.85e-5 s) they had used 1.5e-5 / 3.0e-5 s.
+  # step), except full-scale S4: there 6.32e-5 s is 0.98 x the spectral estimate of seed 1 and above those of seeds
+  # 2-3 (6.23e-5 s for seed 2), so its runs use run.dt = auto (0.8 x the estimate, ~5.2e-5 s) [I]. Lab S4 runs the
+  # paper's step since the spectral estimate (3.04e-5 s; cases/README.md "Time steps"); under the lattice bound of
+  # binary e347b1c (1.84e-5 / 3.85e-5 s) the S4 runs had used 1.5e-5 / 3.0e-5 s.
   ls-S1-s1: {set: S1, scale: lab, case: cases/lab/S1/case.toml, lambda: 1, seed: 1, set_opts: [], fidelity: paper, delta_end: 10.0}
   ls-S1-s2: {set: S1, scale: lab, case: cases/lab/S1/case.toml, lambda: 1, seed: 2, set_opts: [], fidelity: paper, delta_end: 10.0}
   ls-S1-s3: {set: S1, scale: lab, case: cases/lab/S1/case.toml, lambda: 1, seed: 3, set_opts: [], fidelity: paper, delta_end: 10.0}
@@ -55,9 +57,9 @@ runs:
   fs-S3-s1: {set: S3-fs, scale: full, case: cases/lab/S3/case.toml, lambda: 10, seed: 1, set_opts: ["ridging.cell_size_ratio=1.0", "ridging.rigid_thickness_max=2.0"], fidelity: paper, delta_end: 100.0}
   fs-S3-s2: {set: S3-fs, scale: full, case: cases/lab/S3/case.toml, lambda: 10, seed: 2, set_opts: ["ridging.cell_size_ratio=1.0", "ridging.rigid_thickness_max=2.0"], fidelity: paper, delta_end: 100.0}
   fs-S3-s3: {set: S3-fs, scale: full, case: cases/lab/S3/case.toml, lambda: 10, seed: 3, set_opts: ["ridging.cell_size_ratio=1.0", "ridging.rigid_thickness_max=2.0"], fidelity: paper, delta_end: 100.0}
-  fs-S4-s1: {set: S4-fs, scale: full, case: cases/lab/S4/case.toml, lambda: 10, seed: 1, set_opts: ["ridging.cell_size_ratio=1.0", "ridging.rigid_thickness_max=2.0"], fidelity: paper, delta_end: 100.0}
-  fs-S4-s2: {set: S4-fs, scale: full, case: cases/lab/S4/case.toml, lambda: 10, seed: 2, set_opts: ["ridging.cell_size_ratio=1.0", "ridging.rigid_thickness_max=2.0"], fidelity: paper, delta_end: 100.0}
-  fs-S4-s3: {set: S4-fs, scale: full, case: cases/lab/S4/case.toml, lambda: 10, seed: 3, set_opts: ["ridging.cell_size_ratio=1.0", "ridging.rigid_thickness_max=2.0"], fidelity: paper, delta_end: 100.0}
+  fs-S4-s1: {set: S4-fs, scale: full, case: cases/lab/S4/case.toml, lambda: 10, seed: 1, set_opts: ["run.dt=auto", "ridging.cell_size_ratio=1.0", "ridging.rigid_thickness_max=2.0"], fidelity: paper, delta_end: 100.0}
+  fs-S4-s2: {set: S4-fs, scale: full, case: cases/lab/S4/case.toml, lambda: 10, seed: 2, set_opts: ["run.dt=auto", "ridging.cell_size_ratio=1.0", "ridging.rigid_thickness_max=2.0"], fidelity: paper, delta_end: 100.0}
+  fs-S4-s3: {set: S4-fs, scale: full, case: cases/lab/S4/case.toml, lambda: 10, seed: 3, set_opts: ["run.dt=auto", "ridging.cell_size_ratio=1.0", "ridging.rigid_thickness_max=2.0"], fidelity: paper, delta_end: 100.0}
   # Extra full-scale runs with h > 1 m (P Sec. 4, Fig. 7): FS material of S1 (E = 270 MPa, sigma_f = 100 kPa) and
   # S4 (E = 3.68 GPa, sigma_f = 370 kPa), the L/h ratio of S1 kept: L = 60 m / 0.95 m x h = 63.158 h. Chosen
   # thicknesses [I]: S1 ice at h = 1.2, 1.5, 2.0, 2.5, 3.0 m (Fig. 7's axis reaches 3.3 m; the points of the
