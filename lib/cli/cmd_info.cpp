@@ -75,9 +75,7 @@ Cost measure_cost(const scene::CaseSpec& spec, scene::BuiltScene& built) {
   c.steps = std::ceil(spec.run.duration / built.dt - 0.5);
   integrate::Simulation sim(std::move(built.system), scene::simulation_params(spec, built));
   // The ledger closure over the timed steps, as the run's LedgerMonitor defines it (lib/MODEL.md §6).
-  const EnergyLedger e0 = sim.ledger();
-  const double H0 = e0.stored() + e0.dissipated() - e0.work_in;
-  const double S0 = std::abs(e0.kinetic) + std::abs(e0.beam_elastic) + std::abs(e0.contact_elastic);
+  const LedgerStart start = LedgerStart::of(sim.ledger());
   const auto t0 = std::chrono::steady_clock::now();
   double el = 0.0;
   while (c.measured < 1000 && c.measured < c.steps && el < 0.2) {
@@ -86,10 +84,7 @@ Cost measure_cost(const scene::CaseSpec& spec, scene::BuiltScene& built) {
     el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
   if (c.measured > 0 && el > 0) c.wall_per_step = el / static_cast<double>(c.measured);
-  const EnergyLedger e = sim.ledger();
-  const double put_in = e.work_in + S0;
-  if (c.measured > 0 && put_in > 1e-9 * (std::abs(e.gravity_potential) + std::abs(e.buoyancy_potential)))
-    c.closure = (e.stored() + e.dissipated() - e.work_in - H0) / put_in;
+  if (c.measured > 0) c.closure = ledger_closure(start, sim.ledger());
   return c;
 }
 

@@ -20,32 +20,20 @@ double first(const io::RunRecord& r, const char* name) {
 }  // namespace
 
 double LedgerMonitor::closure(const integrate::Simulation& sim, const io::RunRecord& r) {
-  const EnergyLedger e = sim.ledger();
-  const double H0 = first(r, "E_balance");
-  const double S0 = std::abs(first(r, "E_kinetic")) + std::abs(first(r, "E_beam_elastic")) +
-                    std::abs(first(r, "E_contact_elastic"));
-  const double put_in = e.work_in + S0;
-  // Round-off floor: 1e-9 of the potentials (their datum is arbitrary, their round-off is not).
-  const double floor = 1e-9 * (std::abs(e.gravity_potential) + std::abs(e.buoyancy_potential));
-  if (!std::isfinite(H0) || !(put_in > floor)) return std::numeric_limits<double>::quiet_NaN();
-  return (e.stored() + e.dissipated() - e.work_in - H0) / put_in;
+  // The start from the record's first row (t = 0: work_in = 0), so every chunk of a run measures from the same H0.
+  const LedgerStart start{first(r, "E_balance"), 0.0,
+                          std::abs(first(r, "E_kinetic")) + std::abs(first(r, "E_beam_elastic")) +
+                              std::abs(first(r, "E_contact_elastic"))};
+  return ledger_closure(start, sim.ledger());
 }
 
 void LedgerMonitor::rebase(const integrate::Simulation& sim) {
-  const EnergyLedger e = sim.ledger();
   rebased_ = true;
-  H0_ = e.stored() + e.dissipated() - e.work_in;
-  S0_ = std::abs(e.kinetic) + std::abs(e.beam_elastic) + std::abs(e.contact_elastic);
-  W0_ = e.work_in;
+  start_ = LedgerStart::of(sim.ledger());
 }
 
 double LedgerMonitor::tested(const integrate::Simulation& sim, const io::RunRecord& r) const {
-  if (!rebased_) return closure(sim, r);
-  const EnergyLedger e = sim.ledger();
-  const double put_in = e.work_in - W0_ + S0_;
-  const double floor = 1e-9 * (std::abs(e.gravity_potential) + std::abs(e.buoyancy_potential));
-  if (!(put_in > floor)) return std::numeric_limits<double>::quiet_NaN();
-  return (e.stored() + e.dissipated() - e.work_in - H0_) / put_in;
+  return rebased_ ? ledger_closure(start_, sim.ledger()) : closure(sim, r);
 }
 
 Action LedgerMonitor::after_step(const integrate::Simulation& sim, io::RunRecord& r) {

@@ -38,7 +38,7 @@ class LedgerMonitor final : public Observer {
   double tol_;
   std::int64_t interval_;
   bool rebased_ = false;
-  double H0_ = 0.0, S0_ = 0.0, W0_ = 0.0;  ///< H, S and work_in at rebase() [J]
+  LedgerStart start_;  ///< H, work_in and S at rebase()
 };
 
 }  // namespace ridgedem::run
