@@ -81,6 +81,25 @@ BeamSet::BeamSet(std::vector<Beam> beams, const ParticleState& state, const Beam
   inv_strength_.resize(n);
   for (std::size_t b = 0; b < n; ++b) inv_strength_[b] = Vec2(1.0 / beams_[b].sigma_f, 1.0 / beams_[b].tau_f);
   events_.reserve(64);
+  sorted_by_first_ = std::is_sorted(beams_.begin(), beams_.end(), [](const Beam& a, const Beam& b) { return a.i < b.i; });
+}
+
+const ThreadBlocks* BeamSet::beam_pair_blocks(const ThreadBlocks* pb) {
+  if (!pb || !sorted_by_first_ || pb->size() != n_particles_) return nullptr;
+  if (pb->bounds() != blocks_seen_) {
+    blocks_seen_ = pb->bounds();
+    const std::size_t npairs = (beams_.size() + 1) / 2;
+    std::vector<std::size_t> bounds(blocks_seen_.size());
+    for (std::size_t t = 0; t < bounds.size(); ++t) {
+      const auto first = std::lower_bound(beams_.begin(), beams_.end(), blocks_seen_[t],
+                                          [](const Beam& b, std::size_t p) { return static_cast<std::size_t>(b.i) < p; });
+      bounds[t] = std::min(npairs, (static_cast<std::size_t>(first - beams_.begin()) + 1) / 2);
+    }
+    bounds.front() = 0;
+    bounds.back() = npairs;
+    pair_blocks_.assign(std::move(bounds));
+  }
+  return &pair_blocks_;
 }
 
 void BeamSet::accumulate(const ForceContext& ctx, ParticleState& s) {
@@ -233,8 +252,11 @@ void BeamSet::accumulate(const ForceContext& ctx, ParticleState& s) {
   };
 
   const std::int64_t npairs = (n + 1) / 2;
-#pragma omp parallel for schedule(static) reduction(|| : any_event) if (n >= kParallelMin)
-  for (std::int64_t m = 0; m < npairs; ++m) {
+  // One event flag per thread, a cache line apart, or-ed after the loop (for_each_owned has no reduction clause).
+  thread_event_.assign(static_cast<std::size_t>(omp_get_max_threads()) * kFlagStride, 0);
+  for_each_owned(beam_pair_blocks(ctx.blocks), static_cast<std::size_t>(npairs), static_cast<std::size_t>(kParallelMin + 1) / 2,
+                 [&](std::size_t mm) {
+    const std::int64_t m = static_cast<std::int64_t>(mm);
     const std::int64_t b0 = 2 * m, b1 = std::min(b0 + 1, n - 1);
     flag_[b0] = 0;
     flag_[b1] = 0;
@@ -260,13 +282,12 @@ void BeamSet::accumulate(const ForceContext& ctx, ParticleState& s) {
       if (live0) e = one(b0);
       if (live1) e = one(b1) || e;
     }
-    any_event = any_event || e;
-  }
+    if (e) thread_event_[static_cast<std::size_t>(omp_get_thread_num()) * kFlagStride] = 1;
+  });
 
   // Deterministic gather: each particle sums its beams in ascending beam order.
   const std::int64_t np = static_cast<std::int64_t>(n_particles_);
-#pragma omp parallel for schedule(static) if (np >= kParallelMin)
-  for (std::int64_t p = 0; p < np; ++p) {
+  for_each_owned(ctx.blocks, static_cast<std::size_t>(np), static_cast<std::size_t>(kParallelMin), [&](std::size_t p) {
     Vec3 f = Vec3::Zero(), m = Vec3::Zero();
     for (std::int32_t e = inc_off_[p]; e < inc_off_[p + 1]; ++e) {
       const std::int32_t code = inc_[e];
@@ -281,8 +302,9 @@ void BeamSet::accumulate(const ForceContext& ctx, ParticleState& s) {
     }
     s.force[p] += f;
     s.torque[p] += m;
-  }
+  });
 
+  for (std::size_t t = 0; t < thread_event_.size(); t += kFlagStride) any_event = any_event || thread_event_[t] != 0;
   if (!any_event) return;
   for (std::int64_t b = 0; b < n; ++b) {
     if (!flag_[b]) continue;

@@ -96,16 +96,15 @@ std::int32_t BroadPhase::shift_of(std::size_t k, std::uint64_t key) const {
   return (it != pairs_.end() && *it == key) ? shifts_[it - pairs_.begin()] : 0;
 }
 
-bool BroadPhase::update(const ParticleState& s, const geometry::PosedShapes& shapes) {
+bool BroadPhase::update(const ParticleState& s, const geometry::PosedShapes& shapes, const ThreadBlocks* blocks) {
   const std::size_t n = s.size();
   if (!dirty_ && x0_.size() == n) {
-    double dmax = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : dmax) if (n > 4096)
-    for (std::size_t k = 0; k < n; ++k) {
+    // By the integrator's particle blocks: a serial pass would pull every particle's x and q into one core's cache
+    // each step (core/thread_blocks.hpp).
+    const double dmax = max_owned(blocks, n, 256, 0.0, [&](std::size_t k) {
       const Quat dq = s.q[k] * q0_[k].conjugate();
-      const double d = (s.x[k] - x0_[k]).norm() + 2.0 * radius_[k] * dq.vec().norm();
-      dmax = std::max(dmax, d);
-    }
+      return (s.x[k] - x0_[k]).norm() + 2.0 * radius_[k] * dq.vec().norm();
+    });
     max_disp_ = dmax;
     if (dmax <= 0.5 * skin_) return false;
   }

@@ -50,7 +50,7 @@ void ContactModel::rebuild_gather(std::size_t n) {
 
 void ContactModel::accumulate(const ForceContext& ctx, ParticleState& s) {
   const std::size_t n = s.size();
-  if (broad_.update(s, shapes_) || gather_start_.size() != n + 1) {
+  if (broad_.update(s, shapes_, ctx.blocks) || gather_start_.size() != n + 1) {
     history_.merge(broad_.pairs());
     rebuild_gather(n);
   }
@@ -88,8 +88,9 @@ void ContactModel::accumulate(const ForceContext& ctx, ParticleState& s) {
   }
   narrow_tests_ = tests;
 
-#pragma omp parallel for schedule(static) if (n > 2048)
-  for (std::int64_t p = 0; p < static_cast<std::int64_t>(n); ++p) {
+  // The gather by the integrator's particle blocks (core/thread_blocks.hpp): each particle's force lines stay with
+  // the thread that owns them in the other loops of the step.
+  for_each_owned(ctx.blocks, n, 256, [&](std::size_t p) {
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
     for (std::int32_t e = gather_start_[p]; e < gather_start_[p + 1]; ++e) {
       const std::int32_t item = gather_item_[e];
@@ -104,7 +105,7 @@ void ContactModel::accumulate(const ForceContext& ctx, ParticleState& s) {
     }
     s.force[p] += f;
     s.torque[p] += t;
-  }
+  });
 
   std::size_t carrying = 0;
   for (const PairForce& r : results_) {

@@ -358,10 +358,25 @@ FloeTessellation tessellate_floe(const FloeTessellationParams& P) {
       }
     }
   }
+  // Cell ids follow the floe along x: slabs one d̄ wide, each taken along y, alternately up and down (a
+  // boustrophedon). Neighbours then have nearby ids, so a block of ids is a stretch of the floe: the integrator's
+  // per-thread blocks (core/thread_blocks.hpp) share only a slab's worth of beams, and each loop over particles
+  // reads its neighbours from cache. The generators come out of Lloyd's iteration in random order.
+  std::vector<int> order;
+  order.reserve(n);
+  for (int i = 0; i < n; ++i)
+    if (keep[i]) order.push_back(i);
+  {
+    std::vector<long> slab(n, 0);
+    for (const int i : order) slab[i] = std::lround(std::floor(r.z[i].x() / dbar));
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+      if (slab[a] != slab[b]) return slab[a] < slab[b];
+      return (slab[a] % 2 == 0) ? r.z[a].y() < r.z[b].y() : r.z[a].y() > r.z[b].y();
+    });
+  }
   std::vector<int> id(n, -1);
   int kept = 0;
-  for (int i = 0; i < n; ++i)
-    if (keep[i]) id[i] = kept++;
+  for (const int i : order) id[i] = kept++;
 
   out.cells.resize(kept);
   for (int i = 0; i < n; ++i) {

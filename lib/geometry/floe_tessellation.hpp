@@ -88,7 +88,8 @@ struct FloeTessellationStats {
 
 struct FloeTessellation {
   FloeTessellationParams params;
-  std::vector<FloeCell> cells;
+  std::vector<FloeCell> cells;  ///< numbered slab by slab along x (slabs d̄ wide, each along y, alternately up and
+                                ///< down), so that neighbours have nearby ids (core/thread_blocks.hpp)
   std::vector<FloeFace> faces;  ///< sorted by (i, j, shift)
   FrontProfile front;           ///< empty unless params.uneven_front
   FloeTessellationStats stats;

@@ -54,20 +54,21 @@ Buoyancy::Submerged Buoyancy::submerged(std::size_t i) const {
   return part(*state_, i, lever);
 }
 
-void Buoyancy::accumulate(const ForceContext&, ParticleState& state) {
+void Buoyancy::accumulate(const ForceContext& ctx, ParticleState& state) {
   const std::size_t n = state.size();
   prepare();  // before the parallel loop
   const double rg = water_.rho_w * g_;
-#pragma omp parallel for schedule(dynamic, 64) if (n >= kParallelMin)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!state.is_free(i)) continue;
+  // The integrator's particle blocks, not a dynamic schedule: each particle stays with one thread in every loop
+  // of the step (core/thread_blocks.hpp).
+  for_each_owned(ctx.blocks, n, kParallelMin, [&](std::size_t i) {
+    if (!state.is_free(i)) return;
     Vec3 lever;
     const Submerged s = part(state, i, lever);
-    if (s.volume <= 0.0) continue;
+    if (s.volume <= 0.0) return;
     const Vec3 f(0.0, 0.0, rg * s.volume);
     state.force[i] += f;
     state.torque[i] += lever.cross(f);
-  }
+  });
 }
 
 void Buoyancy::add_to_ledger(EnergyLedger& ledger) const {

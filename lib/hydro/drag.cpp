@@ -83,8 +83,8 @@ void Drag::accumulate(const ForceContext& ctx, ParticleState& state) {
   const bool book = history_.has_previous;
   const double dt = ctx.dt;
 
-#pragma omp parallel for schedule(dynamic, 64) if (n >= kParallelMin)
-  for (std::size_t i = 0; i < n; ++i) {
+  // The integrator's particle blocks, not a dynamic schedule (core/thread_blocks.hpp).
+  for_each_owned(ctx.blocks, n, kParallelMin, [&](std::size_t i) {
     Vec3 f_new = Vec3::Zero(), t_new = Vec3::Zero();
     if (state.is_free(i) && half_rho_cd > 0.0 && shapes_->aabb[i].lo.z() < zw) {
       const auto& world = shapes_->world[i];
@@ -135,7 +135,7 @@ void Drag::accumulate(const ForceContext& ctx, ParticleState& state) {
     history_.torque[i] = t_new;
     state.force[i] += f_new;
     state.torque[i] += t_new;
-  }
+  });
   double sum = 0.0;
   for (std::size_t i = 0; i < n; ++i) sum += power_[i];  // fixed order: deterministic
   history_.dissipated += sum;

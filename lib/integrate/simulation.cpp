@@ -261,6 +261,7 @@ void Simulation::init(const SimulationParams& params, const SimulationCheckpoint
     throw InputError("run.rotation_iterations", std::to_string(params.rotation_iterations), "must be >= 1");
 
   prepare_state(s, restart != nullptr);
+  refresh_blocks();
   pose_shapes();
 
   // Evaluation order: hydro first, then the scene's terms.
@@ -276,6 +277,7 @@ void Simulation::init(const SimulationParams& params, const SimulationCheckpoint
 
   prev_force_.assign(n, Vec3::Zero());
   prev_torque_.assign(n, Vec3::Zero());
+  work_share_.assign(n, 0.0);
 
   if (restart) {
     if (restart->angular_momentum.size() != n)
@@ -328,22 +330,40 @@ void Simulation::pose_shapes() {
     ps.world.resize(n);
     ps.aabb.resize(n);
   }
-#pragma omp parallel for schedule(static) if (n >= kParallelMin)
-  for (std::size_t i = 0; i < n; ++i) {
-    ps.body[s.shape[i]].transform_into(s.pose(i), ps.world[i], &ps.aabb[i]);
-  }
+  for_each_owned(&blocks_, n, kParallelMin,
+                 [&](std::size_t i) { ps.body[s.shape[i]].transform_into(s.pose(i), ps.world[i], &ps.aabb[i]); });
+}
+
+void Simulation::set_thread_blocks(const ThreadBlocks& blocks) {
+  const auto& b = blocks.bounds();
+  bool ok = blocks.size() == sys_->state.size() && blocks.threads() == omp_get_max_threads() && b.front() == 0;
+  for (std::size_t t = 1; ok && t < b.size(); ++t) ok = b[t] >= b[t - 1] && (b[t] % 2 == 0 || b[t] == blocks.size());
+  if (!ok) throw Error("Simulation::set_thread_blocks: the blocks must cover the state for the current thread count");
+  blocks_ = blocks;
+  std::vector<std::size_t> pb = blocks_.bounds();
+  for (std::size_t& x : pb) x = (x + 1) / 2;
+  pair_blocks_.assign(std::move(pb));
+}
+
+void Simulation::refresh_blocks() {
+  // Which thread owns which particles (core/thread_blocks.hpp): balanced by motion, so rebuilt when motions change
+  // (release) or the team size does. Results never depend on it.
+  const ParticleState& s = sys_->state;
+  ThreadBlocks b;
+  b.balance(s.motion, omp_get_max_threads());
+  set_thread_blocks(b);
 }
 
 void Simulation::evaluate_forces() {
   ParticleState& s = sys_->state;
   const std::size_t n = s.size();
   const Vec3 g = sys_->environment.gravity;
-#pragma omp parallel for schedule(static) if (n >= kParallelMin)
-  for (std::size_t i = 0; i < n; ++i) {
+  for_each_owned(&blocks_, n, kParallelMin, [&](std::size_t i) {
     s.force[i] = s.is_free(i) ? Vec3(s.mass[i] * g) : Vec3::Zero();
     s.torque[i].setZero();
-  }
-  const ForceContext ctx{time_, dt_, step_};
+  });
+  ForceContext ctx{time_, dt_, step_};
+  ctx.blocks = &blocks_;
   for (ForceTerm* t : order_) t->accumulate(ctx, s);
 }
 
@@ -354,13 +374,13 @@ void Simulation::step() {
   const int iters = params_.rotation_iterations;
 
   // Bodies in pairs: two free ones together (update_free_pair), otherwise one at a time.
+  if (blocks_.size() != n || blocks_.threads() != omp_get_max_threads()) refresh_blocks();
   const std::size_t npairs = (n + 1) / 2;
-#pragma omp parallel for schedule(static) if (n >= kParallelMin)
-  for (std::size_t m = 0; m < npairs; ++m) {
+  for_each_owned(&pair_blocks_, npairs, (kParallelMin + 1) / 2, [&](std::size_t m) {
     const std::size_t i0 = 2 * m;
     if (i0 + 1 < n && s.motion[i0] == Motion::free && s.motion[i0 + 1] == Motion::free) {
       update_free_pair(s, ell_, i0, dt, iters);
-      continue;
+      return;
     }
     for (std::size_t i = i0; i < std::min(i0 + 2, n); ++i) switch (s.motion[i]) {
       case Motion::free: {
@@ -379,18 +399,22 @@ void Simulation::step() {
       case Motion::fixed:
         break;
     }
-  }
+  });
   time_ += dt;
   ++step_;
   pose_shapes();
   evaluate_forces();
 
   // Work done by the prescribed bodies over the step: minus the trapezoid of the reaction they receive.
+  // Each particle's share by its owner, summed in index order (the same bits as one serial loop).
+  for_each_owned(&blocks_, n, kParallelMin, [&](std::size_t i) {
+    if (s.motion[i] != Motion::kinematic) return;
+    work_share_[i] =
+        0.5 * dt * ((prev_force_[i] + s.force[i]).dot(s.v[i]) + (prev_torque_[i] + s.torque[i]).dot(s.omega[i]));
+  });
   double w_in = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (s.motion[i] != Motion::kinematic) continue;
-    w_in -= 0.5 * dt * ((prev_force_[i] + s.force[i]).dot(s.v[i]) + (prev_torque_[i] + s.torque[i]).dot(s.omega[i]));
-  }
+  for (std::size_t i = 0; i < n; ++i)
+    if (s.motion[i] == Motion::kinematic) w_in -= work_share_[i];
   work_in_ += w_in;
 
   if (sys_->controller && step_ % controller_interval_ == 0) {
@@ -433,6 +457,7 @@ void Simulation::release(const std::vector<std::int32_t>& ids) {
     released_.push_back(id);
   }
   work_in_ += booked;
+  refresh_blocks();
   for (ForceTerm* t : order_) t->motion_changed(s);
 }
 

@@ -1,0 +1,125 @@
+// ridgedem/core/thread_blocks.hpp — which OpenMP thread owns which items: one contiguous block of indices per
+// thread, used alike by every per-particle loop of a step (the integrator's update, posing the shapes, buoyancy,
+// drag, the gathers of beam and contact loads) so that a particle's data stay with one thread from loop to loop.
+//
+// Why: where two cores do not share a cache (this project's 2-vCPU machines: a cache line written by one core and
+// then read by the other costs as much as a miss to memory), a loop that hands particle i to another thread than
+// the previous loop did moves its lines between the caches every step. Measured on such a machine
+// (bench/README.md "Threads and caches"): a streaming loop followed by a second loop over the same 8 MB ran 1.9×
+// faster on 2 threads when both loops split alike, 1.4× slower when the second loop was schedule(dynamic, 64).
+// The blocks are balanced by a per-particle weight (free 1, kinematic or fixed kOtherWeight: they are posed but
+// neither integrated nor wetted nor bonded by live beams), so a kinematic far field does not leave a thread idle.
+//
+// Results do not depend on the blocks: each loop computes every item on its own (no sums across items), so any
+// split gives the same bits (rung dynamics test_thread_blocks). A split only ever starts at an even index
+// (`align`), so the paired kernels (two bodies or two beams per register) see the same pairs.
+#pragma once
+#include <omp.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <utility>
+#include <vector>
+
+#include "core/particle_state.hpp"
+
+namespace ridgedem {
+
+class ThreadBlocks {
+ public:
+  /// Weight of a particle that is not free, relative to a free one (bench_step's split: a kinematic cell costs
+  /// its pose and a frozen-beam test, ≈ 0.07 of a free cell's 0.55 µs per step).
+  static constexpr double kOtherWeight = 0.15;
+
+  /// Blocks for `threads` threads over the particles of `motion`, balanced by weight, boundaries multiples of
+  /// `align`.
+  void balance(const std::vector<Motion>& motion, int threads, std::size_t align = 2) {
+    const std::size_t n = motion.size();
+    threads = std::max(threads, 1);
+    double total = 0.0;
+    for (const Motion m : motion) total += weight(m);
+    bounds_.assign(static_cast<std::size_t>(threads) + 1, n);
+    bounds_[0] = 0;
+    int t = 1;
+    double acc = 0.0;
+    for (std::size_t i = 0; i < n && t < threads; ++i) {
+      acc += weight(motion[i]);
+      if (acc >= total * t / threads) {
+        std::size_t b = std::min(n, ((i + 1 + align - 1) / align) * align);
+        b = std::max(b, bounds_[t - 1]);
+        bounds_[t++] = b;
+      }
+    }
+    for (; t < threads; ++t) bounds_[t] = n;
+  }
+
+  /// Even blocks of `n` items for `threads` threads, boundaries multiples of `align`.
+  void even(std::size_t n, int threads, std::size_t align = 2) {
+    threads = std::max(threads, 1);
+    bounds_.assign(static_cast<std::size_t>(threads) + 1, n);
+    for (int t = 0; t < threads; ++t) bounds_[t] = even_bound(n, t, threads, align);
+  }
+
+  /// Start of block t of `threads` even blocks of n items: n t / threads rounded up to a multiple of `align`.
+  static std::size_t even_bound(std::size_t n, int t, int threads, std::size_t align = 2) {
+    if (t >= threads) return n;
+    return std::min(n, (n * static_cast<std::size_t>(t) / static_cast<std::size_t>(threads) + align - 1) / align *
+                           align);
+  }
+
+  /// Given bounds (threads + 1 non-decreasing entries from 0 to the item count).
+  void assign(std::vector<std::size_t> bounds) { bounds_ = std::move(bounds); }
+
+  int threads() const { return bounds_.empty() ? 0 : static_cast<int>(bounds_.size()) - 1; }
+  std::size_t size() const { return bounds_.empty() ? 0 : bounds_.back(); }
+  std::size_t begin(int t) const { return bounds_[static_cast<std::size_t>(t)]; }
+  std::size_t end(int t) const { return bounds_[static_cast<std::size_t>(t) + 1]; }
+  const std::vector<std::size_t>& bounds() const { return bounds_; }
+  bool operator==(const ThreadBlocks& o) const { return bounds_ == o.bounds_; }
+
+  static double weight(Motion m) { return m == Motion::free ? 1.0 : kOtherWeight; }
+
+ private:
+  std::vector<std::size_t> bounds_;
+};
+
+/// The items [first, second) thread t of a team of nt takes: blocks->begin(t) .. end(t) when `blocks` covers n items
+/// for nt threads, otherwise an even split (aligned to 2).
+inline std::pair<std::size_t, std::size_t> owned_range(const ThreadBlocks* blocks, std::size_t n, int t, int nt) {
+  if (blocks && blocks->size() == n && blocks->threads() == nt) return {blocks->begin(t), blocks->end(t)};
+  return {ThreadBlocks::even_bound(n, t, nt), ThreadBlocks::even_bound(n, t + 1, nt)};
+}
+
+/// Calls f(i) for every i in [0, n): serially below `min_parallel` items, else in parallel, thread t taking its
+/// owned_range. f must not throw.
+template <class F>
+void for_each_owned(const ThreadBlocks* blocks, std::size_t n, std::size_t min_parallel, F&& f) {
+  if (n < min_parallel || omp_get_max_threads() == 1) {
+    for (std::size_t i = 0; i < n; ++i) f(i);
+    return;
+  }
+#pragma omp parallel
+  {
+    const auto [lo, hi] = owned_range(blocks, n, omp_get_thread_num(), omp_get_num_threads());
+    for (std::size_t i = lo; i < hi; ++i) f(i);
+  }
+}
+
+/// max(init, f(0), ..., f(n − 1)) with the items split as in for_each_owned. A maximum does not depend on the order
+/// of its operands, so the result is the same for any split. f must not throw.
+template <class F>
+double max_owned(const ThreadBlocks* blocks, std::size_t n, std::size_t min_parallel, double init, F&& f) {
+  double m = init;
+  if (n < min_parallel || omp_get_max_threads() == 1) {
+    for (std::size_t i = 0; i < n; ++i) m = std::max(m, f(i));
+    return m;
+  }
+#pragma omp parallel reduction(max : m)
+  {
+    const auto [lo, hi] = owned_range(blocks, n, omp_get_thread_num(), omp_get_num_threads());
+    for (std::size_t i = lo; i < hi; ++i) m = std::max(m, f(i));
+  }
+  return m;
+}
+
+}  // namespace ridgedem
