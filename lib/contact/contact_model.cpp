@@ -50,17 +50,21 @@ void ContactModel::rebuild_gather(std::size_t n) {
 
 void ContactModel::accumulate(const ForceContext& ctx, ParticleState& s) {
   const std::size_t n = s.size();
+  auto& recs = history_.records();
   if (broad_.update(s, shapes_, ctx.blocks) || gather_start_.size() != n + 1) {
     history_.merge(broad_.pairs());
     rebuild_gather(n);
+    pair_blocks_.balance(recs.size(), omp_get_max_threads(), 1, [&](std::size_t k) {
+      return shapes_.aabb[key_first(recs[k].key)].overlaps(shapes_.aabb[key_second(recs[k].key)]) ? 1.0 : 0.1;
+    });
   }
-  auto& recs = history_.records();
   const std::int64_t np = static_cast<std::int64_t>(recs.size());
   results_.resize(recs.size());
 
-  std::size_t tests = 0;
-#pragma omp parallel for schedule(dynamic, 32) reduction(+ : tests) if (np > 64)
-  for (std::int64_t k = 0; k < np; ++k) {
+  thread_tests_.assign(static_cast<std::size_t>(omp_get_max_threads()) * kCountStride, 0);
+  for_each_owned(&pair_blocks_, recs.size(), 65, [&](std::size_t kk) {
+    const std::int64_t k = static_cast<std::int64_t>(kk);
+    std::size_t& tests = thread_tests_[static_cast<std::size_t>(omp_get_thread_num()) * kCountStride];
     ContactRecord& rec = recs[k];
     const std::int32_t i = key_first(rec.key), j = key_second(rec.key);
     geometry::Overlap ov;
@@ -85,7 +89,9 @@ void ContactModel::accumulate(const ForceContext& ctx, ParticleState& s) {
     const bool fi = s.is_free(i), fj = s.is_free(j);
     kin.m_eff = (fi && fj) ? s.mass[i] * s.mass[j] / (s.mass[i] + s.mass[j]) : (fi ? s.mass[i] : s.mass[j]);
     evaluate_pair(settings_, ov, kin, ctx.dt, rec, results_[k]);
-  }
+  });
+  std::size_t tests = 0;
+  for (std::size_t t = 0; t < thread_tests_.size(); t += kCountStride) tests += thread_tests_[t];
   narrow_tests_ = tests;
 
   // The gather by the integrator's particle blocks (core/thread_blocks.hpp): each particle's force lines stay with

@@ -82,6 +82,13 @@ class ContactModel final : public ForceTerm {
   std::vector<std::int32_t> gather_start_;  ///< CSR over particles
   std::vector<std::int32_t> gather_item_;   ///< 2 * pair index + side (0: first, 1: second)
   std::size_t carrying_ = 0, narrow_tests_ = 0;
+  // The pairs per thread: contiguous ranges of the (key-sorted) records, balanced at each broad-phase rebuild by
+  // whether the pair's boxes overlap (a narrow-phase test, weight 1) or not (0.1), and kept until the next, so a
+  // record's lines stay with one thread from step to step (core/thread_blocks.hpp; a dynamic schedule moved them
+  // between the cores every step). Scheduling only.
+  ThreadBlocks pair_blocks_;
+  static constexpr std::size_t kCountStride = 8;  ///< 64 bytes between two threads' test counters
+  std::vector<std::size_t> thread_tests_;
   double w_viscous_ = 0.0, w_plastic_ = 0.0, w_friction_ = 0.0;
 };
 

@@ -34,23 +34,29 @@ class ThreadBlocks {
   /// Blocks for `threads` threads over the particles of `motion`, balanced by weight, boundaries multiples of
   /// `align`.
   void balance(const std::vector<Motion>& motion, int threads, std::size_t align = 2) {
-    const std::size_t n = motion.size();
+    balance(motion.size(), threads, align, [&](std::size_t i) { return weight(motion[i]); });
+  }
+
+  /// Blocks for `threads` threads over n items of weight w(i) ≥ 0: bound t is the first multiple of `align` after
+  /// the item at which the running weight reaches total t / threads.
+  template <class W>
+  void balance(std::size_t n, int threads, std::size_t align, W&& w) {
     threads = std::max(threads, 1);
+    align = std::max<std::size_t>(align, 1);
     double total = 0.0;
-    for (const Motion m : motion) total += weight(m);
+    for (std::size_t i = 0; i < n; ++i) total += w(i);
     bounds_.assign(static_cast<std::size_t>(threads) + 1, n);
     bounds_[0] = 0;
     int t = 1;
     double acc = 0.0;
     for (std::size_t i = 0; i < n && t < threads; ++i) {
-      acc += weight(motion[i]);
-      if (acc >= total * t / threads) {
-        std::size_t b = std::min(n, ((i + 1 + align - 1) / align) * align);
-        b = std::max(b, bounds_[t - 1]);
-        bounds_[t++] = b;
+      acc += w(i);
+      while (t < threads && acc >= total * t / threads) {
+        const std::size_t b = std::min(n, ((i + 1 + align - 1) / align) * align);
+        bounds_[t] = std::max(b, bounds_[t - 1]);
+        ++t;
       }
     }
-    for (; t < threads; ++t) bounds_[t] = n;
   }
 
   /// Even blocks of `n` items for `threads` threads, boundaries multiples of `align`.
