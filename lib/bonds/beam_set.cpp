@@ -81,23 +81,22 @@ BeamSet::BeamSet(std::vector<Beam> beams, const ParticleState& state, const Beam
   inv_strength_.resize(n);
   for (std::size_t b = 0; b < n; ++b) inv_strength_[b] = Vec2(1.0 / beams_[b].sigma_f, 1.0 / beams_[b].tau_f);
   events_.reserve(64);
-  sorted_by_first_ = std::is_sorted(beams_.begin(), beams_.end(), [](const Beam& a, const Beam& b) { return a.i < b.i; });
 }
 
-const ThreadBlocks* BeamSet::beam_pair_blocks(const ThreadBlocks* pb) {
-  if (!pb || !sorted_by_first_ || pb->size() != n_particles_) return nullptr;
-  if (pb->bounds() != blocks_seen_) {
-    blocks_seen_ = pb->bounds();
-    const std::size_t npairs = (beams_.size() + 1) / 2;
-    std::vector<std::size_t> bounds(blocks_seen_.size());
-    for (std::size_t t = 0; t < bounds.size(); ++t) {
-      const auto first = std::lower_bound(beams_.begin(), beams_.end(), blocks_seen_[t],
-                                          [](const Beam& b, std::size_t p) { return static_cast<std::size_t>(b.i) < p; });
-      bounds[t] = std::min(npairs, (static_cast<std::size_t>(first - beams_.begin()) + 1) / 2);
-    }
-    bounds.front() = 0;
-    bounds.back() = npairs;
-    pair_blocks_.assign(std::move(bounds));
+const ThreadBlocks* BeamSet::beam_pair_blocks(const ParticleState& s, const ParticleOwners* owners) {
+  const int threads = omp_get_max_threads();
+  const std::uint64_t gen = owners ? owners->generation() : 0;
+  if (pair_blocks_.threads() != threads || gen != owners_seen_ || ++calls_since_balance_ >= kRebalanceCalls) {
+    owners_seen_ = gen;
+    calls_since_balance_ = 0;
+    const std::size_t n = beams_.size();
+    const auto cost = [&](std::size_t b) {
+      const Beam& bm = beams_[b];
+      if (bm.state == BondState::broken || (freeze_ && frozen_pair(s, bm.i, bm.j))) return 0.05;
+      return 1.0;
+    };
+    pair_blocks_.balance((n + 1) / 2, threads, 1,
+                         [&](std::size_t m) { return cost(2 * m) + (2 * m + 1 < n ? cost(2 * m + 1) : 0.0); });
   }
   return &pair_blocks_;
 }
@@ -254,7 +253,7 @@ void BeamSet::accumulate(const ForceContext& ctx, ParticleState& s) {
   const std::int64_t npairs = (n + 1) / 2;
   // One event flag per thread, a cache line apart, or-ed after the loop (for_each_owned has no reduction clause).
   thread_event_.assign(static_cast<std::size_t>(omp_get_max_threads()) * kFlagStride, 0);
-  for_each_owned(beam_pair_blocks(ctx.blocks), static_cast<std::size_t>(npairs), static_cast<std::size_t>(kParallelMin + 1) / 2,
+  for_each_owned(beam_pair_blocks(s, ctx.owners), static_cast<std::size_t>(npairs), static_cast<std::size_t>(kParallelMin + 1) / 2,
                  [&](std::size_t mm) {
     const std::int64_t m = static_cast<std::int64_t>(mm);
     const std::int64_t b0 = 2 * m, b1 = std::min(b0 + 1, n - 1);
@@ -287,7 +286,7 @@ void BeamSet::accumulate(const ForceContext& ctx, ParticleState& s) {
 
   // Deterministic gather: each particle sums its beams in ascending beam order.
   const std::int64_t np = static_cast<std::int64_t>(n_particles_);
-  for_each_owned(ctx.blocks, static_cast<std::size_t>(np), static_cast<std::size_t>(kParallelMin), [&](std::size_t p) {
+  for_each_owned(ctx.owners, static_cast<std::size_t>(np), static_cast<std::size_t>(kParallelMin), [&](std::size_t p) {
     Vec3 f = Vec3::Zero(), m = Vec3::Zero();
     for (std::int32_t e = inc_off_[p]; e < inc_off_[p + 1]; ++e) {
       const std::int32_t code = inc_[e];

@@ -121,15 +121,18 @@ class BeamSet final : public ForceTerm {
   std::vector<NaturalForces> fd_prev_;  ///< (1 - D) damping natural forces of the previous step
   std::vector<Vec2> inv_strength_;      ///< 1/sigma_f, 1/tau_f per beam (the stress ratios multiply by them)
   std::vector<BondEvent> events_;
-  // The beam pairs (2m, 2m + 1) per thread, following the integrator's particle blocks (ForceContext::blocks): a
-  // beam goes with the thread that owns its first particle, when the beams are sorted by it (they are, from the
-  // floe builder); else an even split. Scheduling only: results do not depend on it.
-  bool sorted_by_first_ = false;
-  std::vector<std::size_t> blocks_seen_;
+  // The beam pairs (2m, 2m + 1) per thread (core/thread_blocks.hpp): contiguous runs balanced by the beams still
+  // evaluated (broken and frozen ones cost almost nothing), re-cut when the integrator's owners change (a release)
+  // and every kRebalanceCalls evaluations (beams break). Beams are sorted by their first particle (floe builder) and
+  // cells numbered along the floe, so a run is a stretch of floe, next to the particles its thread owns. Scheduling
+  // only: results do not depend on it.
+  static constexpr std::int64_t kRebalanceCalls = 512;
+  std::uint64_t owners_seen_ = 0;
+  std::int64_t calls_since_balance_ = 0;
   ThreadBlocks pair_blocks_;
   static constexpr std::size_t kFlagStride = 64;  ///< bytes between two threads' event flags
   std::vector<std::uint8_t> thread_event_;
-  const ThreadBlocks* beam_pair_blocks(const ThreadBlocks* particle_blocks);
+  const ThreadBlocks* beam_pair_blocks(const ParticleState& s, const ParticleOwners* owners);
 };
 
 }  // namespace ridgedem::bonds

@@ -96,12 +96,12 @@ std::int32_t BroadPhase::shift_of(std::size_t k, std::uint64_t key) const {
   return (it != pairs_.end() && *it == key) ? shifts_[it - pairs_.begin()] : 0;
 }
 
-bool BroadPhase::update(const ParticleState& s, const geometry::PosedShapes& shapes, const ThreadBlocks* blocks) {
+bool BroadPhase::update(const ParticleState& s, const geometry::PosedShapes& shapes, const ParticleOwners* owners) {
   const std::size_t n = s.size();
   if (!dirty_ && x0_.size() == n) {
-    // By the integrator's particle blocks: a serial pass would pull every particle's x and q into one core's cache
-    // each step (core/thread_blocks.hpp).
-    const double dmax = max_owned(blocks, n, 256, 0.0, [&](std::size_t k) {
+    // By the integrator's particle owners: a serial pass would pull every particle's x and q into one core's cache
+    // each step (core/particle_owners.hpp).
+    const double dmax = max_owned(owners, n, 256, 0.0, [&](std::size_t k) {
       const Quat dq = s.q[k] * q0_[k].conjugate();
       return (s.x[k] - x0_[k]).norm() + 2.0 * radius_[k] * dq.vec().norm();
     });

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "core/particle_state.hpp"
-#include "core/thread_blocks.hpp"
+#include "core/particle_owners.hpp"
 #include "geometry/posed_shapes.hpp"
 
 namespace ridgedem::contact {
@@ -56,9 +56,9 @@ class BroadPhase {
     return Vec3(0.0, shift_of(k, key) * period_, 0.0);
   }
 
-  /// Rebuilds the list if the rule above demands it; returns true if it did. `shapes` must be posed at `s`. `blocks`
-  /// (the integrator's particle blocks, ForceContext::blocks) only schedule the displacement check.
-  bool update(const ParticleState& s, const geometry::PosedShapes& shapes, const ThreadBlocks* blocks = nullptr);
+  /// Rebuilds the list if the rule above demands it; returns true if it did. `shapes` must be posed at `s`. `owners`
+  /// (the integrator's particle owners, ForceContext::owners) only schedule the displacement check.
+  bool update(const ParticleState& s, const geometry::PosedShapes& shapes, const ParticleOwners* owners = nullptr);
 
   const std::vector<std::uint64_t>& pairs() const { return pairs_; }
   std::int64_t rebuilds() const { return rebuilds_; }

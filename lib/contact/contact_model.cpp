@@ -51,7 +51,7 @@ void ContactModel::rebuild_gather(std::size_t n) {
 void ContactModel::accumulate(const ForceContext& ctx, ParticleState& s) {
   const std::size_t n = s.size();
   auto& recs = history_.records();
-  if (broad_.update(s, shapes_, ctx.blocks) || gather_start_.size() != n + 1) {
+  if (broad_.update(s, shapes_, ctx.owners) || gather_start_.size() != n + 1) {
     history_.merge(broad_.pairs());
     rebuild_gather(n);
     pair_blocks_.balance(recs.size(), omp_get_max_threads(), 1, [&](std::size_t k) {
@@ -94,9 +94,9 @@ void ContactModel::accumulate(const ForceContext& ctx, ParticleState& s) {
   for (std::size_t t = 0; t < thread_tests_.size(); t += kCountStride) tests += thread_tests_[t];
   narrow_tests_ = tests;
 
-  // The gather by the integrator's particle blocks (core/thread_blocks.hpp): each particle's force lines stay with
+  // The gather by the integrator's particle owners (core/particle_owners.hpp): each particle's force lines stay with
   // the thread that owns them in the other loops of the step.
-  for_each_owned(ctx.blocks, n, 256, [&](std::size_t p) {
+  for_each_owned(ctx.owners, n, 256, [&](std::size_t p) {
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
     for (std::int32_t e = gather_start_[p]; e < gather_start_[p + 1]; ++e) {
       const std::int32_t item = gather_item_[e];

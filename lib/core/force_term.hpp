@@ -15,7 +15,7 @@
 
 #include "core/energy_ledger.hpp"
 #include "core/particle_state.hpp"
-#include "core/thread_blocks.hpp"
+#include "core/particle_owners.hpp"
 
 namespace ridgedem {
 
@@ -23,9 +23,9 @@ struct ForceContext {
   double time = 0.0;      ///< t^n [s]
   double dt = 0.0;        ///< step [s]
   std::int64_t step = 0;  ///< n
-  /// The integrator's particle blocks (core/thread_blocks.hpp): per-particle loops take them so that each thread
+  /// The integrator's particle owners (core/particle_owners.hpp): per-particle loops take them so that each thread
   /// works on the same particles in every loop; null (tests, tools) means an even split. Never changes results.
-  const ThreadBlocks* blocks = nullptr;
+  const ParticleOwners* owners = nullptr;
 };
 
 /// A mode that limits the explicit step: angular frequency omega [rad/s] and damping ratio zeta of that mode.

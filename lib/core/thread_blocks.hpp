@@ -1,18 +1,7 @@
-// ridgedem/core/thread_blocks.hpp — which OpenMP thread owns which items: one contiguous block of indices per
-// thread, used alike by every per-particle loop of a step (the integrator's update, posing the shapes, buoyancy,
-// drag, the gathers of beam and contact loads) so that a particle's data stay with one thread from loop to loop.
-//
-// Why: where two cores do not share a cache (this project's 2-vCPU machines: a cache line written by one core and
-// then read by the other costs as much as a miss to memory), a loop that hands particle i to another thread than
-// the previous loop did moves its lines between the caches every step. Measured on such a machine
-// (bench/README.md "Threads and caches"): a streaming loop followed by a second loop over the same 8 MB ran 1.9×
-// faster on 2 threads when both loops split alike, 1.4× slower when the second loop was schedule(dynamic, 64).
-// The blocks are balanced by a per-particle weight (free 1, kinematic or fixed kOtherWeight: they are posed but
-// neither integrated nor wetted nor bonded by live beams), so a kinematic far field does not leave a thread idle.
-//
-// Results do not depend on the blocks: each loop computes every item on its own (no sums across items), so any
-// split gives the same bits (rung dynamics test_thread_blocks). A split only ever starts at an even index
-// (`align`), so the paired kernels (two bodies or two beams per register) see the same pairs.
+// ridgedem/core/thread_blocks.hpp — contiguous runs of items, one per OpenMP thread, for loops whose items are
+// not particles (beam pairs, contact records): each thread takes the same run step after step, so an item's lines
+// stay in one core's cache (core/particle_owners.hpp says why that matters and does the same for particles).
+// Runs are cut evenly or by a weight per item; results never depend on them (each item is computed on its own).
 #pragma once
 #include <omp.h>
 
@@ -21,22 +10,11 @@
 #include <utility>
 #include <vector>
 
-#include "core/particle_state.hpp"
 
 namespace ridgedem {
 
 class ThreadBlocks {
  public:
-  /// Weight of a particle that is not free, relative to a free one (bench_step's split: a kinematic cell costs
-  /// its pose and a frozen-beam test, ≈ 0.07 of a free cell's 0.55 µs per step).
-  static constexpr double kOtherWeight = 0.15;
-
-  /// Blocks for `threads` threads over the particles of `motion`, balanced by weight, boundaries multiples of
-  /// `align`.
-  void balance(const std::vector<Motion>& motion, int threads, std::size_t align = 2) {
-    balance(motion.size(), threads, align, [&](std::size_t i) { return weight(motion[i]); });
-  }
-
   /// Blocks for `threads` threads over n items of weight w(i) ≥ 0: bound t is the first multiple of `align` after
   /// the item at which the running weight reaches total t / threads.
   template <class W>
@@ -83,7 +61,6 @@ class ThreadBlocks {
   const std::vector<std::size_t>& bounds() const { return bounds_; }
   bool operator==(const ThreadBlocks& o) const { return bounds_ == o.bounds_; }
 
-  static double weight(Motion m) { return m == Motion::free ? 1.0 : kOtherWeight; }
 
  private:
   std::vector<std::size_t> bounds_;
@@ -109,23 +86,6 @@ void for_each_owned(const ThreadBlocks* blocks, std::size_t n, std::size_t min_p
     const auto [lo, hi] = owned_range(blocks, n, omp_get_thread_num(), omp_get_num_threads());
     for (std::size_t i = lo; i < hi; ++i) f(i);
   }
-}
-
-/// max(init, f(0), ..., f(n − 1)) with the items split as in for_each_owned. A maximum does not depend on the order
-/// of its operands, so the result is the same for any split. f must not throw.
-template <class F>
-double max_owned(const ThreadBlocks* blocks, std::size_t n, std::size_t min_parallel, double init, F&& f) {
-  double m = init;
-  if (n < min_parallel || omp_get_max_threads() == 1) {
-    for (std::size_t i = 0; i < n; ++i) m = std::max(m, f(i));
-    return m;
-  }
-#pragma omp parallel reduction(max : m)
-  {
-    const auto [lo, hi] = owned_range(blocks, n, omp_get_thread_num(), omp_get_num_threads());
-    for (std::size_t i = lo; i < hi; ++i) m = std::max(m, f(i));
-  }
-  return m;
 }
 
 }  // namespace ridgedem

@@ -58,9 +58,9 @@ void Buoyancy::accumulate(const ForceContext& ctx, ParticleState& state) {
   const std::size_t n = state.size();
   prepare();  // before the parallel loop
   const double rg = water_.rho_w * g_;
-  // The integrator's particle blocks, not a dynamic schedule: each particle stays with one thread in every loop
-  // of the step (core/thread_blocks.hpp).
-  for_each_owned(ctx.blocks, n, kParallelMin, [&](std::size_t i) {
+  // The integrator's particle owners, not a dynamic schedule: each particle stays with one thread in every loop
+  // of the step (core/particle_owners.hpp).
+  for_each_owned(ctx.owners, n, kParallelMin, [&](std::size_t i) {
     if (!state.is_free(i)) return;
     Vec3 lever;
     const Submerged s = part(state, i, lever);

@@ -83,8 +83,8 @@ void Drag::accumulate(const ForceContext& ctx, ParticleState& state) {
   const bool book = history_.has_previous;
   const double dt = ctx.dt;
 
-  // The integrator's particle blocks, not a dynamic schedule (core/thread_blocks.hpp).
-  for_each_owned(ctx.blocks, n, kParallelMin, [&](std::size_t i) {
+  // The integrator's particle owners, not a dynamic schedule (core/particle_owners.hpp).
+  for_each_owned(ctx.owners, n, kParallelMin, [&](std::size_t i) {
     Vec3 f_new = Vec3::Zero(), t_new = Vec3::Zero();
     if (state.is_free(i) && half_rho_cd > 0.0 && shapes_->aabb[i].lo.z() < zw) {
       const auto& world = shapes_->world[i];

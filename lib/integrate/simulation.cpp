@@ -68,14 +68,15 @@ void rotate_free(ParticleState& s, const std::vector<Vec3>& ell, std::size_t i, 
   s.omega[i] = vec3(w, 0);
   s.q[i] = quat(q, 0);
 }
-/// Two free bodies i and i + 1 with their rotations in the lanes of one register (the same bits as one at a time).
-void update_free_pair(ParticleState& s, std::vector<Vec3>& ell, std::size_t i, double dt, int iters) {
+/// Two free bodies i and j with their rotations in the lanes of one register (the same bits as one at a time).
+void update_free_pair(ParticleState& s, std::vector<Vec3>& ell, std::size_t i, std::size_t j, double dt, int iters) {
   translate_free(s, ell, i, dt);
-  translate_free(s, ell, i + 1, dt);
+  translate_free(s, ell, j, dt);
   lanes::V3<lanes::Lanes2> w, l, Jinv;
   lanes::Q4<lanes::Lanes2> q;
+  const std::size_t body[2] = {i, j};
   for (int t = 0; t < 2; ++t) {
-    const std::size_t p = i + t;
+    const std::size_t p = body[t];
     const Vec3 ji = inverse_moments(s.inertia[p]);
     const Vec3* src[3] = {&s.omega[p], &ell[p], &ji};
     lanes::V3<lanes::Lanes2>* dst[3] = {&w, &l, &Jinv};
@@ -91,12 +92,12 @@ void update_free_pair(ParticleState& s, std::vector<Vec3>& ell, std::size_t i, d
   }
   if (!lanes::rotate_step_small(w, q, l, Jinv, dt, iters)) {
     rotate_free(s, ell, i, dt, iters);
-    rotate_free(s, ell, i + 1, dt, iters);
+    rotate_free(s, ell, j, dt, iters);
     return;
   }
   for (int t = 0; t < 2; ++t) {
-    s.omega[i + t] = vec3(w, t);
-    s.q[i + t] = quat(q, t);
+    s.omega[body[t]] = vec3(w, t);
+    s.q[body[t]] = quat(q, t);
   }
 }
 
@@ -261,7 +262,7 @@ void Simulation::init(const SimulationParams& params, const SimulationCheckpoint
     throw InputError("run.rotation_iterations", std::to_string(params.rotation_iterations), "must be >= 1");
 
   prepare_state(s, restart != nullptr);
-  refresh_blocks();
+  refresh_owners();
   pose_shapes();
 
   // Evaluation order: hydro first, then the scene's terms.
@@ -330,40 +331,32 @@ void Simulation::pose_shapes() {
     ps.world.resize(n);
     ps.aabb.resize(n);
   }
-  for_each_owned(&blocks_, n, kParallelMin,
+  for_each_owned(&owners_, n, kParallelMin,
                  [&](std::size_t i) { ps.body[s.shape[i]].transform_into(s.pose(i), ps.world[i], &ps.aabb[i]); });
 }
 
-void Simulation::set_thread_blocks(const ThreadBlocks& blocks) {
-  const auto& b = blocks.bounds();
-  bool ok = blocks.size() == sys_->state.size() && blocks.threads() == omp_get_max_threads() && b.front() == 0;
-  for (std::size_t t = 1; ok && t < b.size(); ++t) ok = b[t] >= b[t - 1] && (b[t] % 2 == 0 || b[t] == blocks.size());
-  if (!ok) throw Error("Simulation::set_thread_blocks: the blocks must cover the state for the current thread count");
-  blocks_ = blocks;
-  std::vector<std::size_t> pb = blocks_.bounds();
-  for (std::size_t& x : pb) x = (x + 1) / 2;
-  pair_blocks_.assign(std::move(pb));
+void Simulation::set_owners(const ParticleOwners& owners) {
+  if (!owners.fits(sys_->state.size(), omp_get_max_threads()))
+    throw Error("Simulation::set_owners: the owners must cover the state for the current thread count");
+  owners_ = owners;
 }
 
-void Simulation::refresh_blocks() {
-  // Which thread owns which particles (core/thread_blocks.hpp): balanced by motion, so rebuilt when motions change
+void Simulation::refresh_owners() {
+  // Which thread owns which particles (core/particle_owners.hpp): by motion, so rebuilt when motions change
   // (release) or the team size does. Results never depend on it.
-  const ParticleState& s = sys_->state;
-  ThreadBlocks b;
-  b.balance(s.motion, omp_get_max_threads());
-  set_thread_blocks(b);
+  owners_.assign(sys_->state.motion, omp_get_max_threads());
 }
 
 void Simulation::evaluate_forces() {
   ParticleState& s = sys_->state;
   const std::size_t n = s.size();
   const Vec3 g = sys_->environment.gravity;
-  for_each_owned(&blocks_, n, kParallelMin, [&](std::size_t i) {
+  for_each_owned(&owners_, n, kParallelMin, [&](std::size_t i) {
     s.force[i] = s.is_free(i) ? Vec3(s.mass[i] * g) : Vec3::Zero();
     s.torque[i].setZero();
   });
   ForceContext ctx{time_, dt_, step_};
-  ctx.blocks = &blocks_;
+  ctx.owners = &owners_;
   for (ForceTerm* t : order_) t->accumulate(ctx, s);
 }
 
@@ -373,33 +366,42 @@ void Simulation::step() {
   const double dt = dt_;
   const int iters = params_.rotation_iterations;
 
-  // Bodies in pairs: two free ones together (update_free_pair), otherwise one at a time.
-  if (blocks_.size() != n || blocks_.threads() != omp_get_max_threads()) refresh_blocks();
-  const std::size_t npairs = (n + 1) / 2;
-  for_each_owned(&pair_blocks_, npairs, (kParallelMin + 1) / 2, [&](std::size_t m) {
-    const std::size_t i0 = 2 * m;
-    if (i0 + 1 < n && s.motion[i0] == Motion::free && s.motion[i0 + 1] == Motion::free) {
-      update_free_pair(s, ell_, i0, dt, iters);
-      return;
+  // Each thread its own particles (core/particle_owners.hpp): its free bodies two at a time (update_free_pair;
+  // the same bits as one at a time), then its kinematic and fixed ones.
+  if (!owners_.fits(n, omp_get_max_threads())) refresh_owners();
+  const auto& free_ids = owners_.free_ids();
+  const auto& other_ids = owners_.other_ids();
+  auto update = [&](std::size_t f0, std::size_t f1, std::size_t o0, std::size_t o1) {
+    std::size_t k = f0;
+    for (; k + 1 < f1; k += 2) update_free_pair(s, ell_, free_ids[k], free_ids[k + 1], dt, iters);
+    if (k < f1) {
+      // omega^{n+1/2} = R^{n+1/2} J^-1 R^{n+1/2 T} l^{n+1/2}, R^{n+1/2} = exp(dt/2 omega^{n+1/2}) R^n by
+      // fixed-point passes from omega^{n-1/2}; each pass gains one order in dt.
+      translate_free(s, ell_, free_ids[k], dt);
+      rotate_free(s, ell_, free_ids[k], dt, iters);
     }
-    for (std::size_t i = i0; i < std::min(i0 + 2, n); ++i) switch (s.motion[i]) {
-      case Motion::free: {
-        // omega^{n+1/2} = R^{n+1/2} J^-1 R^{n+1/2 T} l^{n+1/2}, R^{n+1/2} = exp(dt/2 omega^{n+1/2}) R^n by
-        // fixed-point passes from omega^{n-1/2}; each pass gains one order in dt.
-        translate_free(s, ell_, i, dt);
-        rotate_free(s, ell_, i, dt, iters);
-        break;
-      }
-      case Motion::kinematic:
-        prev_force_[i] = s.force[i];
-        prev_torque_[i] = s.torque[i];
-        s.x[i] += dt * s.v[i];
-        s.q[i] = unit(rotation_exp(dt * s.omega[i]) * s.q[i]);
-        break;
-      case Motion::fixed:
-        break;
+    for (k = o0; k < o1; ++k) {
+      const std::size_t i = static_cast<std::size_t>(other_ids[k]);
+      if (s.motion[i] != Motion::kinematic) continue;  // fixed
+      prev_force_[i] = s.force[i];
+      prev_torque_[i] = s.torque[i];
+      s.x[i] += dt * s.v[i];
+      s.q[i] = unit(rotation_exp(dt * s.omega[i]) * s.q[i]);
     }
-  });
+  };
+  if (n < kParallelMin || omp_get_max_threads() == 1) {
+    update(0, free_ids.size(), 0, other_ids.size());
+  } else {
+#pragma omp parallel
+    {
+      const int nt = omp_get_num_threads(), t = omp_get_thread_num();
+      if (owners_.fits(n, nt))
+        update(owners_.free_runs().begin(t), owners_.free_runs().end(t), owners_.other_runs().begin(t),
+               owners_.other_runs().end(t));
+      else if (t == 0)
+        update(0, free_ids.size(), 0, other_ids.size());
+    }
+  }
   time_ += dt;
   ++step_;
   pose_shapes();
@@ -407,7 +409,7 @@ void Simulation::step() {
 
   // Work done by the prescribed bodies over the step: minus the trapezoid of the reaction they receive.
   // Each particle's share by its owner, summed in index order (the same bits as one serial loop).
-  for_each_owned(&blocks_, n, kParallelMin, [&](std::size_t i) {
+  for_each_owned(&owners_, n, kParallelMin, [&](std::size_t i) {
     if (s.motion[i] != Motion::kinematic) return;
     work_share_[i] =
         0.5 * dt * ((prev_force_[i] + s.force[i]).dot(s.v[i]) + (prev_torque_[i] + s.torque[i]).dot(s.omega[i]));
@@ -457,7 +459,7 @@ void Simulation::release(const std::vector<std::int32_t>& ids) {
     released_.push_back(id);
   }
   work_in_ += booked;
-  refresh_blocks();
+  refresh_owners();
   for (ForceTerm* t : order_) t->motion_changed(s);
 }
 

@@ -167,12 +167,11 @@ class Simulation {
   const hydro::Buoyancy* buoyancy() const { return buoyancy_; }
   const hydro::Drag* drag() const { return drag_; }
 
-  /// Which thread owns which particles in every per-particle loop (core/thread_blocks.hpp): balanced by motion at
-  /// the start, after each release and when the thread count changes. set_thread_blocks imposes another split
-  /// (tests: results must not depend on it) until the next of those; it must cover the state, for the current
-  /// thread count, with interior bounds even (or at the end).
-  const ThreadBlocks& thread_blocks() const { return blocks_; }
-  void set_thread_blocks(const ThreadBlocks& blocks);
+  /// Which thread owns which particles in every per-particle loop (core/particle_owners.hpp): assigned by motion at
+  /// the start, after each release and when the thread count changes. set_owners imposes another split (tests:
+  /// results must not depend on it) until the next of those; it must fit the state and the current thread count.
+  const ParticleOwners& owners() const { return owners_; }
+  void set_owners(const ParticleOwners& owners);
 
   /// Zeroes the accumulators and evaluates gravity + all terms at the current x, q, v, omega (F at t^n).
   /// Exposed for tests; step() calls it. Updates histories of terms that keep them.
@@ -182,7 +181,7 @@ class Simulation {
   void init(const SimulationParams& params, const SimulationCheckpoint* restart);
   void run_guard();
   void pose_shapes();
-  void refresh_blocks();
+  void refresh_owners();
 
   std::unique_ptr<System> sys_;
   SimulationParams params_;
@@ -192,8 +191,7 @@ class Simulation {
   std::vector<Vec3> ell_;                     ///< l^{n−½}
   std::vector<Vec3> prev_force_, prev_torque_;  ///< F^n of kinematic particles during a step
   std::vector<double> work_share_;              ///< each kinematic particle's work over the step (summed in order)
-  ThreadBlocks blocks_;       ///< particles per thread, the same in every per-particle loop (core/thread_blocks.hpp)
-  ThreadBlocks pair_blocks_;  ///< the same blocks over the body pairs (2m, 2m + 1) of step()
+  ParticleOwners owners_;  ///< particles per thread, the same in every per-particle loop (core/particle_owners.hpp)
   double work_in_ = 0.0;
   std::vector<ForceTerm*> order_;             ///< evaluation order (hydro first, then System::terms)
   std::vector<std::unique_ptr<ForceTerm>> hydro_terms_;

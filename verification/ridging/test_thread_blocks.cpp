@@ -1,16 +1,16 @@
-// Rung `ridging` — the per-thread particle blocks (core/thread_blocks.hpp) and the cell order they rely on.
+// Rung `ridging` — the per-thread particle owners (core/particle_owners.hpp), the weighted runs of other loops
+// (core/thread_blocks.hpp) and the cell order they rely on.
 //
 // Claims and references:
-//  1. ThreadBlocks::balance splits any motion pattern into contiguous blocks that cover [0, n) in order, start at
-//     even ids (the paired kernels' pairs stay whole) and carry equal weight up to one alignment step: each block's
-//     weight is within 2 × (largest particle weight) of total / T. Reference: the definition (weights free 1,
-//     otherwise ThreadBlocks::kOtherWeight). A wrong cut (a skipped threshold, a bound not rounded) breaks one of
-//     these for some pattern of the ones tried (all free; a kinematic far field at the front or back of the ids;
-//     alternating; fewer particles than threads).
-//  2. Results do not depend on the split. The far-field ridging scene of test_far_field (6 m × 2 m floe, kinematic
-//     far field, rigid and side floes, water) run 300 steps on 2 threads with the balanced blocks, with blocks
-//     skewed to one end (thread 0 owns the first 2 particles only, then the last 2 only), and on 1 thread gives
-//     the same positions, orientations and velocities bit for bit. Reference: the 1-thread run (no split at all).
+//  1. ParticleOwners::assign gives each thread one run of the free ids and one of the other ids; the runs cover
+//     each list in order, start at even positions (the update's pairs stay whole) and differ in length by at most
+//     2 between threads. ThreadBlocks::balance cuts weighted items into runs whose weights are within 2 item
+//     weights of total / T. Reference: the definitions. A wrong cut breaks one of these for some pattern of the
+//     ones tried (all free; a kinematic far field at the low or the high ids; alternating; fewer than 4 a thread).
+//  2. Results do not depend on the owners. The far-field ridging scene of test_far_field (6 m × 2 m floe, kinematic
+//     far field, rigid and side floes, water) run 300 steps on 2 threads with the assigned owners, with owners
+//     skewed to one thread (thread 0 owns 2 free and 2 other particles, then all but 2 of each), and on 1 thread
+//     gives the same positions, orientations and velocities bit for bit. Reference: the 1-thread run (no split).
 //     A term that summed across particles per thread, or read another thread's particles mid-loop, would differ.
 //  3. Cells are numbered along the floe (geometry::tessellate_floe): slabs one d̄ wide in x, each along y. The
 //     generators of two cells sharing a face are less than 2 d̄ apart, so their slabs differ by at most 2 and their
@@ -31,12 +31,6 @@ using namespace ridgedem;
 
 namespace {
 
-double block_weight(const std::vector<Motion>& m, std::size_t lo, std::size_t hi) {
-  double w = 0.0;
-  for (std::size_t i = lo; i < hi; ++i) w += ThreadBlocks::weight(m[i]);
-  return w;
-}
-
 scene::RidgingParams scene_params() {
   auto p = verify::small_ridging_params(0.2);
   p.floe_length = 6.0;
@@ -50,18 +44,23 @@ struct Snapshot {
   std::vector<Quat> q;
 };
 
-/// 300 steps of the far-field scene on `threads` threads; `skew` < 0: the integrator's blocks; 0: thread 0 owns
-/// the first two particles; 1: thread 0 owns all but the last two.
+/// 300 steps of the far-field scene on `threads` threads; `skew` < 0: the integrator's owners; 0: thread 0 owns
+/// the first two free and two other particles; 1: all but the last two of each.
 Snapshot run(int threads, int skew) {
   const int before = omp_get_max_threads();
   omp_set_num_threads(threads);
   const auto r = verify::start_ridging(scene_params(), 0.8);
   integrate::Simulation& sim = *r->sim;
-  const std::size_t n = sim.system().state.size();
   if (skew >= 0) {
-    ThreadBlocks b;
-    b.assign({0, skew == 0 ? std::size_t{2} : (n - 2) / 2 * 2, n});
-    sim.set_thread_blocks(b);
+    ParticleOwners o = sim.owners();
+    const auto cut = [&](std::size_t m) {
+      ThreadBlocks b;
+      b.assign({0, skew == 0 ? std::size_t{2} : (m - 2) / 2 * 2, m});
+      return b;
+    };
+    ParticleOwners skewed;
+    skewed.assign(sim.system().state.motion, cut(o.free_ids().size()), cut(o.other_ids().size()));
+    sim.set_owners(skewed);
   }
   for (int k = 0; k < 300; ++k) sim.step();
   const ParticleState& s = sim.system().state;
@@ -79,7 +78,7 @@ bool same_bits(const Snapshot& a, const Snapshot& b) {
 
 }  // namespace
 
-TEST_CASE("thread blocks cover the particles in order, start at even ids and balance the weight", "[ridging][threads]") {
+TEST_CASE("owners and weighted runs cover the items in order, start at even positions and balance", "[ridging][threads]") {
   std::vector<std::vector<Motion>> patterns;
   patterns.emplace_back(2394, Motion::free);
   {
@@ -95,29 +94,52 @@ TEST_CASE("thread blocks cover the particles in order, start at even ids and bal
     patterns.push_back(m);
   }
   patterns.emplace_back(3, Motion::free);
+  const auto check_runs = [](const ThreadBlocks& b, std::size_t m, int T, bool even_lengths) {
+    REQUIRE(b.threads() == T);
+    REQUIRE(b.begin(0) == 0);
+    REQUIRE(b.size() == m);
+    std::size_t lo = m, hi = 0;
+    for (int t = 0; t < T; ++t) {
+      CHECK(b.begin(t) <= b.end(t));
+      if (t > 0) CHECK((b.begin(t) % 2 == 0 || b.begin(t) == m));
+      lo = std::min(lo, b.end(t) - b.begin(t));
+      hi = std::max(hi, b.end(t) - b.begin(t));
+    }
+    if (even_lengths && m >= 4 * static_cast<std::size_t>(T)) CHECK(hi - lo <= 2);
+  };
   for (const auto& m : patterns)
     for (const int T : {1, 2, 3, 8}) {
-      ThreadBlocks b;
-      b.balance(m, T);
       INFO("n = " << m.size() << ", T = " << T);
-      REQUIRE(b.threads() == T);
-      REQUIRE(b.begin(0) == 0);
-      REQUIRE(b.size() == m.size());
-      const double total = block_weight(m, 0, m.size());
-      for (int t = 0; t < T; ++t) {
-        CHECK(b.begin(t) <= b.end(t));
-        if (t > 0) CHECK((b.begin(t) % 2 == 0 || b.begin(t) == m.size()));
-        // Each interior bound lies at most two particles (weight ≤ 1 each: the one that crosses the threshold
-        // total t / T and the one rounding up to an even id) past its threshold, so a block's weight is within 2 of
-        // total / T (plus the round-off of the running sum). Only with fewer particles than 4 a thread can a block
-        // fall further short.
-        if (m.size() >= 4 * static_cast<std::size_t>(T))
-          CHECK(std::abs(block_weight(m, b.begin(t), b.end(t)) - total / T) <= 2.0 + 1e-9 * total);
-      }
+      ParticleOwners o;
+      o.assign(m, T);
+      REQUIRE(o.fits(m.size(), T));
+      REQUIRE(o.free_ids().size() + o.other_ids().size() == m.size());
+      for (const auto i : o.free_ids()) CHECK(m[i] == Motion::free);
+      for (const auto i : o.other_ids()) CHECK(m[i] != Motion::free);
+      CHECK(std::is_sorted(o.free_ids().begin(), o.free_ids().end()));
+      CHECK(std::is_sorted(o.other_ids().begin(), o.other_ids().end()));
+      check_runs(o.free_runs(), o.free_ids().size(), T, true);
+      check_runs(o.other_runs(), o.other_ids().size(), T, true);
+      // Weighted runs: the free cells weigh 1, the others 0.15.
+      ThreadBlocks w;
+      const auto weight = [&](std::size_t i) { return m[i] == Motion::free ? 1.0 : 0.15; };
+      w.balance(m.size(), T, 2, weight);
+      check_runs(w, m.size(), T, false);
+      double total = 0.0;
+      for (std::size_t i = 0; i < m.size(); ++i) total += weight(i);
+      // Each interior bound lies at most two items (weight ≤ 1 each: the one that crosses the threshold total t / T
+      // and the one rounding up to an even index) past its threshold, so a run's weight is within 2 of total / T
+      // (plus the round-off of the running sum); with fewer than 4 items a thread a run can fall further short.
+      if (m.size() >= 4 * static_cast<std::size_t>(T))
+        for (int t = 0; t < T; ++t) {
+          double wt = 0.0;
+          for (std::size_t i = w.begin(t); i < w.end(t); ++i) wt += weight(i);
+          CHECK(std::abs(wt - total / T) <= 2.0 + 1e-9 * total);
+        }
     }
 }
 
-TEST_CASE("a ridging run gives the same bits for any thread blocks and thread count", "[ridging][threads]") {
+TEST_CASE("a ridging run gives the same bits for any owners and thread count", "[ridging][threads]") {
   const Snapshot one = run(1, -1);
   const Snapshot balanced = run(2, -1);
   const Snapshot low = run(2, 0);
