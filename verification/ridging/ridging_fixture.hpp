@@ -49,6 +49,16 @@ inline scene::RidgingParams small_ridging_params(double v = 0.2) {
   return p;
 }
 
+/// The far-field scene of test_far_field and test_thread_blocks: the small floe lengthened to 6 m × 2 m with the
+/// kinematic far field (far_field_distance "auto": 5 l_c = 3.41 m).
+inline scene::RidgingParams far_field_ridging_params() {
+  auto p = small_ridging_params(0.2);
+  p.floe_length = 6.0;
+  p.floe_width = 2.0;
+  p.far_field_kinematic = true;
+  return p;
+}
+
 inline integrate::System empty_system(double g = 9.81, double rho_w = 1000.0, double cd = 1.0) {
   integrate::System sys;
   sys.environment.gravity = Vec3(0, 0, -g);

@@ -42,13 +42,7 @@ using namespace ridgedem;
 
 namespace {
 
-scene::RidgingParams far_field_params() {
-  auto p = verify::small_ridging_params(0.2);
-  p.floe_length = 6.0;
-  p.floe_width = 2.0;
-  p.far_field_kinematic = true;  // far_field_distance "auto": 5 l_c = 3.41 m
-  return p;
-}
+scene::RidgingParams far_field_params() { return verify::far_field_ridging_params(); }
 
 constexpr double kPush = 0.15;  // m pushed in the ridging run (see claim 3)
 constexpr double kSafety = 0.8;  // dt = 0.8 x the stable-step estimate (run.dt = "auto")

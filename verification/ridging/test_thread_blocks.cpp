@@ -31,13 +31,6 @@ using namespace ridgedem;
 
 namespace {
 
-scene::RidgingParams scene_params() {
-  auto p = verify::small_ridging_params(0.2);
-  p.floe_length = 6.0;
-  p.floe_width = 2.0;
-  p.far_field_kinematic = true;
-  return p;
-}
 
 struct Snapshot {
   std::vector<Vec3> x, v, omega;
@@ -49,7 +42,7 @@ struct Snapshot {
 Snapshot run(int threads, int skew) {
   const int before = omp_get_max_threads();
   omp_set_num_threads(threads);
-  const auto r = verify::start_ridging(scene_params(), 0.8);
+  const auto r = verify::start_ridging(verify::far_field_ridging_params(), 0.8);
   integrate::Simulation& sim = *r->sim;
   if (skew >= 0) {
     ParticleOwners o = sim.owners();
