@@ -106,8 +106,8 @@ struct InfoOptions {
   std::optional<double> far_field_distance;  ///< --far-field-distance D: assume a kinematic far field
 };
 
-/// Where the cost coefficients come from: the calibration file's entry for this machine and thread count, or an
-/// in-process calibration (built-in scenes, kInProcessSeconds each) stored there for the next call.
+/// Where the cost coefficients come from: the calibration file's entry for this machine, thread count and build
+/// (commit), or an in-process calibration (built-in scenes, kInProcessSeconds each) stored there for the next call.
 struct Coefficients {
   io::CostCalibration c;
   std::string source;  ///< "file" or "in-process"
@@ -119,18 +119,24 @@ Coefficients coefficients(const std::string& path_arg) {
   Coefficients k;
   k.path = path_arg.empty() ? io::default_cost_calibration_path() : path_arg;
   const int threads = omp_get_max_threads();
+  std::string stale;
   if (auto c = io::find_cost_calibration(k.path, io::machine_name(), threads)) {
-    k.c = *c;
-    k.source = "file";
-    return k;
+    // A calibration of another build says little about this one (the costs per step change with the code: a
+    // session's thread fixes halved the 2-thread step), so it is redone and replaced.
+    if (c->commit == build_info::commit()) {
+      k.c = *c;
+      k.source = "file";
+      return k;
+    }
+    stale = "the stored one was of commit " + c->commit + "; ";
   }
   k.c = run::calibrate_cost(kInProcessSeconds).coefficients;
   k.source = "in-process";
   try {
     io::store_cost_calibration(k.path, k.c);
-    k.note = "stored in " + k.path;
+    k.note = stale + "stored in " + k.path;
   } catch (const Error& e) {
-    k.note = std::string("not stored: ") + e.what();
+    k.note = stale + std::string("not stored: ") + e.what();
   }
   return k;
 }
@@ -398,8 +404,9 @@ CommandRegistrar reg{Command{"info", "show build facts; with a case: the resolve
                              "           set-up included: the former estimate) and ledger_closure\n\n"
                              "The wall time is predicted from particle-steps by kind (intact, rubble, contact,\n"
                              "kinematic; cases/README.md, Cost of a run) and this machine's per-kind costs at the current thread\n"
-                             "count: the entry of the calibration file (`ridgedem bench --calibrate`), or, when it has\n"
-                             "none, a calibration in-process (about 5 s) that is stored there for the next call.\n"
+                             "count: the entry of the calibration file (`ridgedem bench --calibrate`) made by this build,\n"
+                             "or, when it has none, a calibration in-process (about 5 s) that is stored there for the\n"
+                             "next call.\n"
                              "  --calibration FILE      the calibration file (default $XDG_CACHE_HOME/ridgedem/cost.toml,\n"
                              "                          else ~/.cache/ridgedem/cost.toml)\n"
                              "  --far-field-distance D  predict as if the case had a kinematic far field at D m\n"

@@ -6,7 +6,7 @@
 # run.fidelity in force and each key it replaced (text and --json), and refuses an unknown one by name; the key
 # tables of cases/README.md are `ridgedem schema --markdown` verbatim. The cost coefficients: without a calibration
 # file for this machine the first `info` calibrates in-process and stores the entry, the next reads it from the
-# file (named in the output); --json carries the particle-steps by kind and the coefficients' source; a malformed
+# file (named in the output), an entry made by another build (commit) is calibrated again and replaced; --json carries the particle-steps by kind and the coefficients' source; a malformed
 # calibration file is refused in one line naming the key (exit 1).
 # Usage: info_cli.sh RIDGEDEM_EXE SOURCE_DIR
 set -u
@@ -28,6 +28,12 @@ grep -q 'coefficients: .*calibrated in-process.*stored in '"$tmp/cache/ridgedem/
 "$exe" info "$case_file" > "$tmp/info2" 2>&1
 grep -q "coefficients: .*from $tmp/cache/ridgedem/cost.toml" "$tmp/info2" && ok \
   || bad "the second info does not read the calibration file: $(grep 'coefficients' "$tmp/info2")"
+# An entry of another build (commit) is not used: info calibrates again, says so, and replaces it.
+sed 's/^commit = .*/commit = "0000000other"/' "$tmp/cache/ridgedem/cost.toml" > "$tmp/other.toml"
+"$exe" info "$case_file" --calibration "$tmp/other.toml" > "$tmp/info3" 2>&1
+grep -q 'coefficients: .*calibrated in-process.*the stored one was of commit 0000000other' "$tmp/info3" && ok \
+  || bad "a calibration of another build was used: $(grep 'coefficients' "$tmp/info3")"
+grep -q '0000000other' "$tmp/other.toml" && bad "the other build's entry was not replaced" || ok
 sed 's/^contact_us = .*//' "$tmp/cache/ridgedem/cost.toml" > "$tmp/bad.toml"
 "$exe" info "$case_file" --calibration "$tmp/bad.toml" > /dev/null 2> "$tmp/err"; rc=$?
 [ "$rc" = 1 ] && ok || bad "a malformed calibration file: exit $rc, expected 1"
