@@ -360,7 +360,7 @@ FloeTessellation tessellate_floe(const FloeTessellationParams& P) {
   }
   // Cell ids follow the floe along x: slabs one d̄ wide, each taken along y, alternately up and down (a
   // boustrophedon). Neighbours then have nearby ids, so a block of ids is a stretch of the floe: the integrator's
-  // per-thread blocks (core/thread_blocks.hpp) share only a slab's worth of beams, and each loop over particles
+  // per-thread runs (core/particle_owners.hpp) share only a slab's worth of beams, and each loop over particles
   // reads its neighbours from cache. The generators come out of Lloyd's iteration in random order.
   std::vector<int> order;
   order.reserve(n);

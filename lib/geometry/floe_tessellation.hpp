@@ -89,7 +89,7 @@ struct FloeTessellationStats {
 struct FloeTessellation {
   FloeTessellationParams params;
   std::vector<FloeCell> cells;  ///< numbered slab by slab along x (slabs d̄ wide, each along y, alternately up and
-                                ///< down), so that neighbours have nearby ids (core/thread_blocks.hpp)
+                                ///< down), so that neighbours have nearby ids (core/particle_owners.hpp)
   std::vector<FloeFace> faces;  ///< sorted by (i, j, shift)
   FrontProfile front;           ///< empty unless params.uneven_front
   FloeTessellationStats stats;
