@@ -371,23 +371,39 @@ void Simulation::step() {
   if (!owners_.fits(n, omp_get_max_threads())) refresh_owners();
   const auto& free_ids = owners_.free_ids();
   const auto& other_ids = owners_.other_ids();
+  // The motion is read from the state, not from the owners' lists (they only schedule, and a caller may have
+  // changed a motion since they were assigned).
+  auto one = [&](std::size_t i) {
+    switch (s.motion[i]) {
+      case Motion::free:
+        // omega^{n+1/2} = R^{n+1/2} J^-1 R^{n+1/2 T} l^{n+1/2}, R^{n+1/2} = exp(dt/2 omega^{n+1/2}) R^n by
+        // fixed-point passes from omega^{n-1/2}; each pass gains one order in dt.
+        translate_free(s, ell_, i, dt);
+        rotate_free(s, ell_, i, dt, iters);
+        break;
+      case Motion::kinematic:
+        prev_force_[i] = s.force[i];
+        prev_torque_[i] = s.torque[i];
+        s.x[i] += dt * s.v[i];
+        s.q[i] = unit(rotation_exp(dt * s.omega[i]) * s.q[i]);
+        break;
+      case Motion::fixed:
+        break;
+    }
+  };
   auto update = [&](std::size_t f0, std::size_t f1, std::size_t o0, std::size_t o1) {
     std::size_t k = f0;
-    for (; k + 1 < f1; k += 2) update_free_pair(s, ell_, free_ids[k], free_ids[k + 1], dt, iters);
-    if (k < f1) {
-      // omega^{n+1/2} = R^{n+1/2} J^-1 R^{n+1/2 T} l^{n+1/2}, R^{n+1/2} = exp(dt/2 omega^{n+1/2}) R^n by
-      // fixed-point passes from omega^{n-1/2}; each pass gains one order in dt.
-      translate_free(s, ell_, free_ids[k], dt);
-      rotate_free(s, ell_, free_ids[k], dt, iters);
+    for (; k + 1 < f1; k += 2) {
+      const std::size_t i = static_cast<std::size_t>(free_ids[k]), j = static_cast<std::size_t>(free_ids[k + 1]);
+      if (s.motion[i] == Motion::free && s.motion[j] == Motion::free) {
+        update_free_pair(s, ell_, i, j, dt, iters);
+      } else {
+        one(i);
+        one(j);
+      }
     }
-    for (k = o0; k < o1; ++k) {
-      const std::size_t i = static_cast<std::size_t>(other_ids[k]);
-      if (s.motion[i] != Motion::kinematic) continue;  // fixed
-      prev_force_[i] = s.force[i];
-      prev_torque_[i] = s.torque[i];
-      s.x[i] += dt * s.v[i];
-      s.q[i] = unit(rotation_exp(dt * s.omega[i]) * s.q[i]);
-    }
+    if (k < f1) one(static_cast<std::size_t>(free_ids[k]));
+    for (k = o0; k < o1; ++k) one(static_cast<std::size_t>(other_ids[k]));
   };
   if (n < kParallelMin || omp_get_max_threads() == 1) {
     update(0, free_ids.size(), 0, other_ids.size());
