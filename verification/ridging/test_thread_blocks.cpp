@@ -17,6 +17,9 @@
 //     ids by less than the cells of three consecutive slabs. Reference: that bound counted from the cells' own
 //     generators; and the largest id difference is below a tenth of the cell count (about 600 cells, 14 a slab),
 //     where Lloyd's random order gives differences of the order of the cell count.
+//  4. The owners only schedule: a free cell fixed by hand between steps (no release, so the owners still list it
+//     as free) stays where it is on the next steps, bit for bit, on 2 threads. Reference: a fixed body does not move
+//     (MODEL.md §6.1). An update that trusted the owners' lists would integrate it as free.
 #include <catch2/catch.hpp>
 #include <omp.h>
 
@@ -174,4 +177,23 @@ TEST_CASE("floe cells are numbered slab by slab along x", "[ridging][threads]") 
   // The cell count per slab is about W / d̄ = 14; the floe has ~600 cells.
   INFO("largest id difference across a face: " << max_gap << " of " << t.cells.size() << " cells");
   CHECK(max_gap * 10 < static_cast<int>(t.cells.size()));
+}
+
+TEST_CASE("a motion changed by hand is honoured although the owners still list the old one", "[ridging][threads]") {
+  const int before = omp_get_max_threads();
+  omp_set_num_threads(2);
+  const auto r = verify::start_ridging(verify::far_field_ridging_params(), 0.8);
+  integrate::Simulation& sim = *r->sim;
+  for (int k = 0; k < 10; ++k) sim.step();
+  ParticleState& s = sim.system().state;
+  REQUIRE(!sim.owners().free_ids().empty());
+  const std::size_t i = static_cast<std::size_t>(sim.owners().free_ids()[sim.owners().free_ids().size() / 2]);
+  REQUIRE(s.is_free(i));
+  s.motion[i] = Motion::fixed;
+  const Vec3 x = s.x[i];
+  const Quat q = s.q[i];
+  for (int k = 0; k < 20; ++k) sim.step();
+  CHECK(s.x[i] == x);
+  CHECK(s.q[i].coeffs() == q.coeffs());
+  omp_set_num_threads(before);
 }
