@@ -93,13 +93,16 @@ void BM_RubbleStep(benchmark::State& st) {
     st.SkipWithError(error.c_str());
     return;
   }
-  double steps = 0, contacts = 0;
+  double steps = 0, contacts = 0, records = 0, tests = 0;
   const double c0 = cpu_seconds();
   const auto t0 = std::chrono::steady_clock::now();
   for (auto _ : st) {
     b->r->sim.step();
     steps += 1;
-    contacts += static_cast<double>(b->r->built.interactions.contact->carrying_contacts());
+    const auto& cm = *b->r->built.interactions.contact;
+    contacts += static_cast<double>(cm.carrying_contacts());
+    records += static_cast<double>(cm.history().records().size());
+    tests += static_cast<double>(cm.narrow_phase_tests());
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double cpu = cpu_seconds() - c0;
@@ -108,6 +111,10 @@ void BM_RubbleStep(benchmark::State& st) {
   st.counters["us_per_pstep"] = 1e6 * wall / (steps * n);
   st.counters["cpu_us_per_pstep"] = 1e6 * cpu / (steps * n);
   st.counters["us_per_cstep"] = contacts > 0 ? 1e6 * wall / contacts : 0.0;
+  // Per step: candidate pairs (the broad phase's records), narrow-phase tests (boxes overlap), force-carrying.
+  st.counters["pairs"] = records / steps;
+  st.counters["narrow_tests"] = tests / steps;
+  st.counters["carrying"] = contacts / steps;
   omp_set_num_threads(omp_get_num_procs());
 }
 
