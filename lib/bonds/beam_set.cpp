@@ -253,8 +253,8 @@ void BeamSet::accumulate(const ForceContext& ctx, ParticleState& s) {
   const std::int64_t npairs = (n + 1) / 2;
   // One event flag per thread, a cache line apart, or-ed after the loop (for_each_owned has no reduction clause).
   thread_event_.assign(static_cast<std::size_t>(omp_get_max_threads()) * kFlagStride, 0);
-  for_each_owned(beam_pair_blocks(s, ctx.owners), static_cast<std::size_t>(npairs), static_cast<std::size_t>(kParallelMin + 1) / 2,
-                 [&](std::size_t mm) {
+  const std::size_t pairs_min = static_cast<std::size_t>(kParallelMin + 1) / 2;
+  for_each_owned(beam_pair_blocks(s, ctx.owners), static_cast<std::size_t>(npairs), pairs_min, [&](std::size_t mm) {
     const std::int64_t m = static_cast<std::int64_t>(mm);
     const std::int64_t b0 = 2 * m, b1 = std::min(b0 + 1, n - 1);
     flag_[b0] = 0;

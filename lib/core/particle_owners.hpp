@@ -39,7 +39,8 @@ class ParticleOwners {
     n_ = motion.size();
     free_.clear();
     other_.clear();
-    for (std::size_t i = 0; i < n_; ++i) (motion[i] == Motion::free ? free_ : other_).push_back(static_cast<std::int32_t>(i));
+    for (std::size_t i = 0; i < n_; ++i)
+      (motion[i] == Motion::free ? free_ : other_).push_back(static_cast<std::int32_t>(i));
     free_runs_.even(free_.size(), threads);
     other_runs_.even(other_.size(), threads);
     ++generation_;

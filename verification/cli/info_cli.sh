@@ -6,7 +6,8 @@
 # run.fidelity in force and each key it replaced (text and --json), and refuses an unknown one by name; the key
 # tables of cases/README.md are `ridgedem schema --markdown` verbatim. The cost coefficients: without a calibration
 # file for this machine the first `info` calibrates in-process and stores the entry, the next reads it from the
-# file (named in the output), an entry made by another build (commit) is calibrated again and replaced; --json carries the particle-steps by kind and the coefficients' source; a malformed
+# file (named in the output), an entry made by another build (commit) is calibrated again and replaced; --json
+# carries the particle-steps by kind and the coefficients' source; a malformed
 # calibration file is refused in one line naming the key (exit 1).
 # Usage: info_cli.sh RIDGEDEM_EXE SOURCE_DIR
 set -u

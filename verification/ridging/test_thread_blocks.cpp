@@ -74,7 +74,8 @@ bool same_bits(const Snapshot& a, const Snapshot& b) {
 
 }  // namespace
 
-TEST_CASE("owners and weighted runs cover the items in order, start at even positions and balance", "[ridging][threads]") {
+TEST_CASE("owners and weighted runs cover the items in order, start at even positions and balance",
+          "[ridging][threads]") {
   std::vector<std::vector<Motion>> patterns;
   patterns.emplace_back(2394, Motion::free);
   {
