@@ -101,12 +101,6 @@ void update_free_pair(ParticleState& s, std::vector<Vec3>& ell, std::size_t i, s
   }
 }
 
-/// The start of a step's force: gravity on a free body, zero torque (the terms add the rest).
-inline void start_force(ParticleState& s, std::size_t i, const Vec3& g) {
-  s.force[i] = s.is_free(i) ? Vec3(s.mass[i] * g) : Vec3::Zero();
-  s.torque[i].setZero();
-}
-
 /// l = R J Rᵀ omega.
 Vec3 l_from_omega(const Quat& q, const Vec3& J, const Vec3& w) {
   const Vec3 wb = q.conjugate() * w;
@@ -355,15 +349,15 @@ void Simulation::refresh_owners() {
 
 void Simulation::evaluate_forces() {
   ParticleState& s = sys_->state;
+  const std::size_t n = s.size();
   const Vec3 g = sys_->environment.gravity;
-  for_each_owned(&owners_, s.size(), kParallelMin, [&](std::size_t i) { start_force(s, i, g); });
-  evaluate_terms();
-}
-
-void Simulation::evaluate_terms() {
+  for_each_owned(&owners_, n, kParallelMin, [&](std::size_t i) {
+    s.force[i] = s.is_free(i) ? Vec3(s.mass[i] * g) : Vec3::Zero();
+    s.torque[i].setZero();
+  });
   ForceContext ctx{time_, dt_, step_};
   ctx.owners = &owners_;
-  for (ForceTerm* t : order_) t->accumulate(ctx, sys_->state);
+  for (ForceTerm* t : order_) t->accumulate(ctx, s);
 }
 
 void Simulation::step() {
@@ -376,20 +370,9 @@ void Simulation::step() {
   // the same bits as one at a time), then its kinematic and fixed ones.
   if (!owners_.fits(n, omp_get_max_threads())) refresh_owners();
   const auto& free_ids = owners_.free_ids();
-  geometry::PosedShapes& ps = *sys_->shapes;
-  if (ps.world.size() != n) {
-    ps.world.resize(n);
-    ps.aabb.resize(n);
-  }
-  const Vec3 g = sys_->environment.gravity;
   const auto& other_ids = owners_.other_ids();
   // The motion is read from the state, not from the owners' lists (they only schedule, and a caller may have
   // changed a motion since they were assigned).
-  // Then, in the same pass (one parallel region instead of three), the body's new pose and the start of F^{n+1}.
-  auto finish = [&](std::size_t i) {
-    ps.body[s.shape[i]].transform_into(s.pose(i), ps.world[i], &ps.aabb[i]);
-    start_force(s, i, g);
-  };
   auto one = [&](std::size_t i) {
     switch (s.motion[i]) {
       case Motion::free:
@@ -407,7 +390,6 @@ void Simulation::step() {
       case Motion::fixed:
         break;
     }
-    finish(i);
   };
   auto update = [&](std::size_t f0, std::size_t f1, std::size_t o0, std::size_t o1) {
     std::size_t k = f0;
@@ -415,8 +397,6 @@ void Simulation::step() {
       const std::size_t i = static_cast<std::size_t>(free_ids[k]), j = static_cast<std::size_t>(free_ids[k + 1]);
       if (s.motion[i] == Motion::free && s.motion[j] == Motion::free) {
         update_free_pair(s, ell_, i, j, dt, iters);
-        finish(i);
-        finish(j);
       } else {
         one(i);
         one(j);
@@ -440,7 +420,8 @@ void Simulation::step() {
   }
   time_ += dt;
   ++step_;
-  evaluate_terms();
+  pose_shapes();
+  evaluate_forces();
 
   // Work done by the prescribed bodies over the step: minus the trapezoid of the reaction they receive.
   // Each particle's share by its owner, summed in index order (the same bits as one serial loop).

@@ -181,7 +181,6 @@ class Simulation {
   void init(const SimulationParams& params, const SimulationCheckpoint* restart);
   void run_guard();
   void pose_shapes();
-  void evaluate_terms();  ///< every term's accumulate at the current state (after the force start)
   void refresh_owners();
 
   std::unique_ptr<System> sys_;
