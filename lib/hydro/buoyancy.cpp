@@ -54,20 +54,35 @@ Buoyancy::Submerged Buoyancy::submerged(std::size_t i) const {
   return part(*state_, i, lever);
 }
 
+Buoyancy::Load Buoyancy::load(const ParticleState& state, std::size_t i) const {
+  Load L;
+  Vec3 lever;
+  const Submerged s = part(state, i, lever);
+  if (s.volume <= 0.0) return L;
+  const double rg = water_.rho_w * g_;
+  L.wet = true;
+  L.force = Vec3(0.0, 0.0, rg * s.volume);
+  L.torque = lever.cross(L.force);
+  L.potential = rg * s.volume * (water_.level - s.centre.z());
+  return L;
+}
+
+Buoyancy::Load Buoyancy::load(std::size_t i) const {
+  prepare();
+  return load(*state_, i);
+}
+
 void Buoyancy::accumulate(const ForceContext& ctx, ParticleState& state) {
   const std::size_t n = state.size();
   prepare();  // before the parallel loop
-  const double rg = water_.rho_w * g_;
   // The integrator's particle owners, not a dynamic schedule: each particle stays with one thread in every loop
   // of the step (core/particle_owners.hpp).
   for_each_owned(ctx.owners, n, kParallelMin, [&](std::size_t i) {
     if (!state.is_free(i)) return;
-    Vec3 lever;
-    const Submerged s = part(state, i, lever);
-    if (s.volume <= 0.0) return;
-    const Vec3 f(0.0, 0.0, rg * s.volume);
-    state.force[i] += f;
-    state.torque[i] += lever.cross(f);
+    const Load L = load(state, i);
+    if (!L.wet) return;
+    state.force[i] += L.force;
+    state.torque[i] += L.torque;
   });
 }
 
@@ -77,15 +92,9 @@ void Buoyancy::add_to_ledger(EnergyLedger& ledger) const {
   const std::size_t n = std::min(shapes_->world.size(), state_->size());
   potential_.assign(n, 0.0);
   prepare();
-  const double rg = water_.rho_w * g_;
-  const double zw = water_.level;
 #pragma omp parallel for schedule(dynamic, 64) if (n >= kParallelMin)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!state_->is_free(i)) continue;
-    Vec3 lever;
-    const Submerged s = part(*state_, i, lever);
-    potential_[i] = rg * s.volume * (zw - s.centre.z());
-  }
+  for (std::size_t i = 0; i < n; ++i)
+    if (state_->is_free(i)) potential_[i] = load(*state_, i).potential;
   double sum = 0.0;
   for (std::size_t i = 0; i < n; ++i) sum += potential_[i];  // fixed order: deterministic
   ledger.buoyancy_potential += sum;

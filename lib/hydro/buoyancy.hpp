@@ -33,6 +33,16 @@ class Buoyancy final : public ForceTerm {
   };
   Submerged submerged(std::size_t i) const;
 
+  /// What buoyancy does to particle i at its current posed shape, as accumulate() adds it and add_to_ledger()
+  /// counts it: force (0, 0, ρ_w g V_s), its torque about the centroid, potential ρ_w g V_s (z_w − z_B); `wet`
+  /// false (all zero) when nothing is submerged. Used for a particle set free mid-step (Simulation::release).
+  struct Load {
+    bool wet = false;
+    Vec3 force = Vec3::Zero(), torque = Vec3::Zero();
+    double potential = 0.0;
+  };
+  Load load(std::size_t i) const;
+
   const WaterParams& water() const { return water_; }
 
  private:
@@ -46,6 +56,7 @@ class Buoyancy final : public ForceTerm {
   void prepare() const;
   /// Submerged part of free particle i: volume, lever arm c_b − x (world) and waterplane area.
   Submerged part(const ParticleState& state, std::size_t i, Vec3& lever) const;
+  Load load(const ParticleState& state, std::size_t i) const;
 };
 
 }  // namespace ridgedem::hydro

@@ -180,10 +180,7 @@ StableStep initial_stable_step(System& sys, StepEstimate method) {
   geometry::PosedShapes& ps = *sys.shapes;
   ps.world.resize(s.size());
   ps.aabb.resize(s.size());
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    ps.body[s.shape[i]].transform_into(s.pose(i), ps.world[i]);
-    ps.aabb[i] = ps.world[i].aabb();
-  }
+  for (std::size_t i = 0; i < s.size(); ++i) ps.body[s.shape[i]].transform_into(s.pose(i), ps.world[i], &ps.aabb[i]);
   const auto hydro = make_hydro_terms(sys);
   std::vector<const ForceTerm*> terms;
   for (const auto& t : hydro) terms.push_back(t.get());
@@ -447,8 +444,6 @@ void Simulation::step() {
 void Simulation::release(const std::vector<std::int32_t>& ids) {
   ParticleState& s = sys_->state;
   const Vec3 g = sys_->environment.gravity;
-  const auto& water = sys_->environment.water;
-  const double rg = water.rho_w * (-g.z());
   double booked = 0.0;
   for (const std::int32_t id : ids) {
     if (id < 0 || static_cast<std::size_t>(id) >= s.size() || s.motion[id] != Motion::kinematic)
@@ -458,14 +453,13 @@ void Simulation::release(const std::vector<std::int32_t>& ids) {
     s.motion[id] = Motion::free;
     // F^n as a free particle: what acts on free particles only (gravity, buoyancy) was not evaluated.
     s.force[id] += s.mass[id] * g;
-    double potential = 0.0;  // buoyancy's (Buoyancy::add_to_ledger)
+    double potential = 0.0;  // buoyancy's, as Buoyancy::add_to_ledger counts it
     if (buoyancy_) {
-      const hydro::Buoyancy::Submerged sub = buoyancy_->submerged(id);
-      if (sub.volume > 0.0) {
-        const Vec3 f(0.0, 0.0, rg * sub.volume);
-        s.force[id] += f;
-        s.torque[id] += (sub.centre - s.x[id]).cross(f);
-        potential += rg * sub.volume * (water.level - sub.centre.z());
+      const hydro::Buoyancy::Load b = buoyancy_->load(static_cast<std::size_t>(id));
+      if (b.wet) {
+        s.force[id] += b.force;
+        s.torque[id] += b.torque;
+        potential = b.potential;
       }
     }
     ell_[id] = l_from_omega(s.q[id], s.inertia[id], s.omega[id]);
