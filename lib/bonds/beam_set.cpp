@@ -78,6 +78,9 @@ BeamSet::BeamSet(std::vector<Beam> beams, const ParticleState& state, const Beam
   flag_.assign(n, 0);
   onset_shares_.assign(n, Vec2::Zero());
   fd_prev_.assign(n, NaturalForces{});
+  frozen_.assign(n, 0);
+  ends_.resize(n);
+  for (std::size_t b = 0; b < n; ++b) ends_[b] = {beams_[b].i, beams_[b].j};
   inv_strength_.resize(n);
   for (std::size_t b = 0; b < n; ++b) inv_strength_[b] = Vec2(1.0 / beams_[b].sigma_f, 1.0 / beams_[b].tau_f);
   events_.reserve(64);
@@ -262,15 +265,22 @@ void BeamSet::accumulate(const ForceContext& ctx, ParticleState& s) {
     // A beam is evaluated unless broken or frozen. Frozen: both ends prescribed, translating together, so the
     // deformation does not change, the beam's forces are internal to a prescribed body (reactions no free particle
     // feels) and are not evaluated; its stored energy stays what it was (file comment of beam_set.hpp).
+    // The frozen test reads the compact ends_ (not the beam, ~0.4 kB), and a beam still frozen since its slots were
+    // zeroed is not written again (frozen_): a floe's far field is most of its beams.
     auto live = [&](std::int64_t b) {
-      const Beam& bm = beams_[b];
-      if (bm.state == BondState::broken) return false;
-      if (freeze_ && frozen_pair(s, bm.i, bm.j)) {
-        loads_[b] = EndLoads{};
-        fd_prev_[b] = NaturalForces{};
-        return false;
+      if (freeze_) {
+        const auto& e = ends_[b];
+        if (frozen_pair(s, e[0], e[1])) {
+          if (!frozen_[b]) {
+            loads_[b] = EndLoads{};
+            fd_prev_[b] = NaturalForces{};
+            frozen_[b] = 1;
+          }
+          return false;
+        }
+        if (frozen_[b]) frozen_[b] = 0;
       }
-      return true;
+      return beams_[b].state != BondState::broken;
     };
     const bool live0 = live(b0);
     const bool live1 = b1 != b0 && live(b1);
@@ -290,6 +300,7 @@ void BeamSet::accumulate(const ForceContext& ctx, ParticleState& s) {
     Vec3 f = Vec3::Zero(), m = Vec3::Zero();
     for (std::int32_t e = inc_off_[p]; e < inc_off_[p + 1]; ++e) {
       const std::int32_t code = inc_[e];
+      if (frozen_[code >> 1]) continue;  // zero loads (a frozen beam)
       const EndLoads& L = loads_[code >> 1];
       if (code & 1) {
         f += L.f2;

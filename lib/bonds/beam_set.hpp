@@ -119,6 +119,8 @@ class BeamSet final : public ForceTerm {
   std::vector<Vec2> onset_shares_;
   bool stored_restored_ = false;  ///< restore_history() read stored_ (restored() keeps it)
   std::vector<NaturalForces> fd_prev_;  ///< (1 - D) damping natural forces of the previous step
+  std::vector<std::array<std::int32_t, 2>> ends_;  ///< (i, j) of each beam, compact for the per-step frozen test
+  std::vector<std::uint8_t> frozen_;    ///< 1: frozen at the last evaluation, its loads_ and fd_prev_ zeroed
   std::vector<Vec2> inv_strength_;      ///< 1/sigma_f, 1/tau_f per beam (the stress ratios multiply by them)
   std::vector<BondEvent> events_;
   // The beam pairs (2m, 2m + 1) per thread (core/thread_blocks.hpp): contiguous runs balanced by the beams still

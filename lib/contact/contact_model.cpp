@@ -25,7 +25,7 @@ void ContactParams::validate() const {
     throw InputError("contact.torque", torque, "expected \"exact\" or \"centroid\"");
 }
 
-ContactModel::ContactModel(const geometry::PosedShapes& shapes, ContactParams params)
+ContactModel::ContactModel(geometry::PosedShapes& shapes, ContactParams params)
     : shapes_(shapes), params_(std::move(params)), broad_(params_.skin, params_.large_body_factor) {
   params_.validate();
   law_ = make_force_law(params_);
@@ -58,8 +58,17 @@ void ContactModel::accumulate(const ForceContext& ctx, ParticleState& s) {
       return shapes_.aabb[key_first(recs[k].key)].overlaps(shapes_.aabb[key_second(recs[k].key)]) ? 1.0 : 0.1;
     });
   }
-  const std::int64_t np = static_cast<std::int64_t>(recs.size());
   results_.resize(recs.size());
+  // The narrow phase reads world shapes: a fixed or kinematic end's may lag its pose (geometry/prescribed_poses.hpp).
+  // Placed here, serially (a prescribed body can be in several pairs), for the pairs whose boxes overlap.
+  for (const ContactRecord& rec : recs) {
+    const std::size_t i = static_cast<std::size_t>(key_first(rec.key)), j = static_cast<std::size_t>(key_second(rec.key));
+    const bool ci = shapes_.prescribed.current(s, i), cj = shapes_.prescribed.current(s, j);
+    if (ci && cj) continue;
+    if (!broad_.periodic() && !shapes_.aabb[i].overlaps(shapes_.aabb[j])) continue;
+    if (!ci) shapes_.make_current(s, i);
+    if (!cj) shapes_.make_current(s, j);
+  }
 
   thread_tests_.assign(static_cast<std::size_t>(omp_get_max_threads()) * kCountStride, 0);
   for_each_owned(&pair_blocks_, recs.size(), 65, [&](std::size_t kk) {

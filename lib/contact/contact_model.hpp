@@ -29,7 +29,7 @@ namespace ridgedem::contact {
 class ContactModel final : public ForceTerm {
  public:
   /// `shapes` must outlive the model. Throws InputError on invalid params.
-  ContactModel(const geometry::PosedShapes& shapes, ContactParams params);
+  ContactModel(geometry::PosedShapes& shapes, ContactParams params);
 
   std::string name() const override { return "contact"; }
   void accumulate(const ForceContext& ctx, ParticleState& state) override;
@@ -72,7 +72,7 @@ class ContactModel final : public ForceTerm {
  private:
   void rebuild_gather(std::size_t n_particles);
 
-  const geometry::PosedShapes& shapes_;
+  geometry::PosedShapes& shapes_;  ///< non-const: the narrow phase places lagging prescribed shapes
   ContactParams params_;
   std::unique_ptr<ForceLaw> law_;
   PairSettings settings_;

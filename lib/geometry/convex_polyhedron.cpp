@@ -231,6 +231,23 @@ ConvexPolyhedron ConvexPolyhedron::prism(std::span<const Vec2> poly, double z0, 
   return from_faces(v, f, "prism");
 }
 
+namespace {
+/// R v evaluated on its own, so that transform_into and rotate_into + place_rotated_into round alike.
+inline Vec3 rotated(const Mat3& R, const Vec3& v) {
+  const Vec3 r = R * v;
+  return r;
+}
+}  // namespace
+
+void ConvexPolyhedron::share_topology(ConvexPolyhedron& out) const {
+  if (out.topology_id_ != topology_id_ || topology_id_ == 0) {
+    out.face_begin_ = face_begin_;
+    out.face_index_ = face_index_;
+    out.graph_ = graph_;
+    out.topology_id_ = topology_id_;
+  }
+}
+
 void ConvexPolyhedron::transform_into(const Pose& pose, ConvexPolyhedron& out, Aabb* box) const {
   const Mat3 R = pose.q.toRotationMatrix();
   out.n_vertices_ = n_vertices_;
@@ -238,23 +255,45 @@ void ConvexPolyhedron::transform_into(const Pose& pose, ConvexPolyhedron& out, A
   if (box) {
     Aabb b;  // aabb(): expand in vertex order
     for (int i = 0; i < n_vertices_; ++i) {
-      out.vertices_[i] = pose.x + R * vertices_[i];
+      out.vertices_[i] = pose.x + rotated(R, vertices_[i]);
       b.expand(out.vertices_[i]);
     }
     *box = b;
   } else {
-    for (int i = 0; i < n_vertices_; ++i) out.vertices_[i] = pose.x + R * vertices_[i];
+    for (int i = 0; i < n_vertices_; ++i) out.vertices_[i] = pose.x + rotated(R, vertices_[i]);
   }
   for (int f = 0; f < n_faces_; ++f) {
-    out.normals_[f] = R * normals_[f];
+    out.normals_[f] = rotated(R, normals_[f]);
     out.offsets_[f] = offsets_[f] + out.normals_[f].dot(pose.x);
   }
-  if (out.topology_id_ != topology_id_ || topology_id_ == 0) {
-    out.face_begin_ = face_begin_;
-    out.face_index_ = face_index_;
-    out.graph_ = graph_;
-    out.topology_id_ = topology_id_;
+  share_topology(out);
+}
+
+void ConvexPolyhedron::rotate_into(const Quat& q, Vec3* rot) const {
+  const Mat3 R = q.toRotationMatrix();
+  for (int i = 0; i < n_vertices_; ++i) rot[i] = rotated(R, vertices_[i]);
+  for (int f = 0; f < n_faces_; ++f) rot[n_vertices_ + f] = rotated(R, normals_[f]);
+}
+
+void ConvexPolyhedron::place_rotated_into(const Vec3& x, const Vec3* rot, ConvexPolyhedron& out, Aabb* box) const {
+  out.n_vertices_ = n_vertices_;
+  out.n_faces_ = n_faces_;
+  if (box) {
+    Aabb b;
+    for (int i = 0; i < n_vertices_; ++i) {
+      out.vertices_[i] = x + rot[i];
+      b.expand(out.vertices_[i]);
+    }
+    *box = b;
+  } else {
+    for (int i = 0; i < n_vertices_; ++i) out.vertices_[i] = x + rot[i];
   }
+  const Vec3* rn = rot + n_vertices_;
+  for (int f = 0; f < n_faces_; ++f) {
+    out.normals_[f] = rn[f];
+    out.offsets_[f] = offsets_[f] + out.normals_[f].dot(x);
+  }
+  share_topology(out);
 }
 
 ConvexPolyhedron ConvexPolyhedron::transformed(const Pose& pose) const {

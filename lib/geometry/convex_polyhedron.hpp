@@ -83,6 +83,14 @@ class ConvexPolyhedron {
   /// In-place variant writing into `out` (which may alias nothing else); with `box`, also out.aabb() into it, from
   /// the same pass over the vertices. Allocation-free.
   void transform_into(const Pose& pose, ConvexPolyhedron& out, Aabb* box = nullptr) const;
+  /// Entries rotate_into writes: one per vertex, then one per face.
+  int num_rotated() const { return n_vertices_ + n_faces_; }
+  /// The vertices and face normals rotated by q and not translated, R(q) v and R(q) n, as transform_into computes
+  /// them, into rot[0, num_rotated()).
+  void rotate_into(const Quat& q, Vec3* rot) const;
+  /// transform_into(Pose{x, q}, out, box) from rotate_into(q)'s output `rot`: the same bits without the
+  /// rotations (a body that only translates is re-posed by additions). Allocation-free.
+  void place_rotated_into(const Vec3& x, const Vec3* rot, ConvexPolyhedron& out, Aabb* box = nullptr) const;
   /// Translates in place.
   void translate(const Vec3& t);
 
@@ -117,6 +125,8 @@ class ConvexPolyhedron {
   std::uint64_t topology_id_ = 0;
 
   void build_graph(const std::string& name);
+  /// Gives `out` this topology unless it has it already (see topology_id_).
+  void share_topology(ConvexPolyhedron& out) const;
 };
 static_assert(VertexGraph::kMax == 2 * ConvexPolyhedron::kMaxFaces - 4, "a polyhedron has 2F - 4 graph vertices");
 

@@ -260,6 +260,7 @@ void Simulation::init(const SimulationParams& params, const SimulationCheckpoint
 
   prepare_state(s, restart != nullptr);
   refresh_owners();
+  sys.shapes->prescribed.reset(s, sys.shapes->body);  // whatever posed the shapes before, from this state on
   pose_shapes();
 
   // Evaluation order: hydro first, then the scene's terms.
@@ -328,8 +329,9 @@ void Simulation::pose_shapes() {
     ps.world.resize(n);
     ps.aabb.resize(n);
   }
-  for_each_owned(&owners_, n, kParallelMin,
-                 [&](std::size_t i) { ps.body[s.shape[i]].transform_into(s.pose(i), ps.world[i], &ps.aabb[i]); });
+  if (!ps.prescribed.fits(s)) ps.prescribed.reset(s, ps.body);
+  // Prescribed bodies: their boxes from kept rotations, world shapes on demand (geometry/prescribed_poses.hpp).
+  for_each_owned(&owners_, n, kParallelMin, [&](std::size_t i) { ps.pose(s, i); });
 }
 
 void Simulation::set_owners(const ParticleOwners& owners) {
@@ -382,7 +384,9 @@ void Simulation::step() {
         prev_force_[i] = s.force[i];
         prev_torque_[i] = s.torque[i];
         s.x[i] += dt * s.v[i];
-        s.q[i] = unit(rotation_exp(dt * s.omega[i]) * s.q[i]);
+        // Without spin the orientation is kept as it is, not renormalised every step (which moves its last bits):
+        // a translating body then keeps its rotated shape (geometry/prescribed_poses.hpp).
+        if (!(s.omega[i].array() == 0.0).all()) s.q[i] = unit(rotation_exp(dt * s.omega[i]) * s.q[i]);
         break;
       case Motion::fixed:
         break;
