@@ -6,8 +6,9 @@
 // removed. The order is deterministic (sorted keys), independent of thread count.
 // History per contact (MODEL.md §4.3): plastic overlap V_p, tangential spring force f_t, A_ref fixed when the
 // contact opens, the narrow-phase OverlapHint, and the contact's energy accounting.
-// Checkpoints: append_to()/read_from() write and read every field of every record (one field list serves both
-// directions), so ContactModel::restore_history() continues bit for bit.
+// Checkpoints: append_to()/read_from() write and read every history field of every record (one field list serves
+// both directions), so ContactModel::restore_history() continues bit for bit; the apart certificate is a cache
+// of the model's travel bounds and starts empty after a restore.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -40,6 +41,9 @@ struct ContactRecord {
   double stored = 0.0;              ///< stored energy: W(V - V_p) + |f_t|^2 / (2 k_t) [J]
   // Energy dissipated by this contact during its current life [J]:
   double w_viscous = 0.0, w_plastic = 0.0, w_friction = 0.0;
+  // Not history but a cache (not in checkpoints; a restored record starts without it): the pair is apart and
+  // cannot touch while T_i + T_j < apart_until (apart_certificate.hpp); 0 = no certificate.
+  double apart_until = 0.0;
 };
 
 class ContactHistory {

@@ -7,7 +7,9 @@
 
 #include "core/error.hpp"
 #include "geometry/overlap.hpp"
+#include "contact/apart_certificate.hpp"
 #include "contact/periodic_image.hpp"
+#include "geometry/separation_gap.hpp"
 
 namespace ridgedem::contact {
 
@@ -58,25 +60,56 @@ void ContactModel::accumulate(const ForceContext& ctx, ParticleState& s) {
       return shapes_.aabb[key_first(recs[k].key)].overlaps(shapes_.aabb[key_second(recs[k].key)]) ? 1.0 : 0.1;
     });
   }
-  const std::int64_t np = static_cast<std::int64_t>(recs.size());
   results_.resize(recs.size());
+  active_.resize(recs.size());
+  // The bodies' travel bounds; restarted from zero (first step, body count or shape changed): old certificates
+  // are void.
+  const bool skip = params_.skip_apart;
+  if (skip && travel_.update(s, shapes_, ctx.owners))
+    for (auto& r : recs) r.apart_until = 0.0;
+  const double* T = skip ? travel_.travel().data() : nullptr;
 
   thread_tests_.assign(static_cast<std::size_t>(omp_get_max_threads()) * kCountStride, 0);
   for_each_owned(&pair_blocks_, recs.size(), 65, [&](std::size_t kk) {
     const std::int64_t k = static_cast<std::int64_t>(kk);
-    std::size_t& tests = thread_tests_[static_cast<std::size_t>(omp_get_thread_num()) * kCountStride];
+    std::size_t* counts = &thread_tests_[static_cast<std::size_t>(omp_get_thread_num()) * kCountStride];
     ContactRecord& rec = recs[k];
     const std::int32_t i = key_first(rec.key), j = key_second(rec.key);
+    // Apart and cannot have closed the gap since (apart_certificate.hpp): exactly what the test would find.
+    if (skip && T[i] + T[j] < rec.apart_until) {
+      active_[k] = 0;
+      ++counts[1];
+      return;
+    }
     geometry::Overlap ov;
     // Periodic boundaries (broad_phase.hpp): the pair may be i with an image of j (periodic_image.hpp).
     const std::int32_t image = broad_.periodic() ? broad_.shift_of(static_cast<std::size_t>(k), rec.key) : 0;
     if (image == 0) {
       if (shapes_.aabb[i].overlaps(shapes_.aabb[j])) {
-        ++tests;
+        ++counts[0];
         geometry::overlap(shapes_.world[i], shapes_.world[j], shapes_.aabb[i], shapes_.aabb[j], ov, &rec.hint);
       }
     } else if (overlap_with_image(shapes_, i, j, Vec3(0.0, image * broad_.period_y(), 0.0), ov, &rec.hint)) {
-      ++tests;
+      ++counts[0];
+    }
+    if (!(ov.volume > 0.0)) {  // apart: evaluate_pair would reset the record and return zeros
+      evaluate_apart(rec);
+      active_[k] = 0;
+      rec.apart_until = 0.0;
+      if (skip && rec.hint.first_cut < 0) {
+        double gap;
+        const geometry::Aabb& bi = shapes_.aabb[i];
+        geometry::Aabb bj = shapes_.aabb[j];
+        if (image == 0) {
+          gap = geometry::separation_gap(shapes_.world[i], shapes_.world[j], bi, bj, rec.hint.separating_face);
+        } else {  // the image's box: the AABB gap only
+          bj.lo.y() += image * broad_.period_y();
+          bj.hi.y() += image * broad_.period_y();
+          gap = geometry::box_gap(bi, bj);
+        }
+        rec.apart_until = apart_until(T[i], T[j], gap, pair_scale(bi, bj));
+      }
+      return;
     }
     PairKinematics kin;
     kin.x_i = s.x[i];
@@ -89,10 +122,15 @@ void ContactModel::accumulate(const ForceContext& ctx, ParticleState& s) {
     const bool fi = s.is_free(i), fj = s.is_free(j);
     kin.m_eff = (fi && fj) ? s.mass[i] * s.mass[j] / (s.mass[i] + s.mass[j]) : (fi ? s.mass[i] : s.mass[j]);
     evaluate_pair(settings_, ov, kin, ctx.dt, rec, results_[k]);
+    active_[k] = 1;
   });
-  std::size_t tests = 0;
-  for (std::size_t t = 0; t < thread_tests_.size(); t += kCountStride) tests += thread_tests_[t];
+  std::size_t tests = 0, skipped = 0;
+  for (std::size_t t = 0; t < thread_tests_.size(); t += kCountStride) {
+    tests += thread_tests_[t];
+    skipped += thread_tests_[t + 1];
+  }
   narrow_tests_ = tests;
+  skipped_ = skipped;
 
   // The gather by the integrator's particle owners (core/particle_owners.hpp): each particle's force lines stay with
   // the thread that owns them in the other loops of the step.
@@ -100,6 +138,8 @@ void ContactModel::accumulate(const ForceContext& ctx, ParticleState& s) {
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
     for (std::int32_t e = gather_start_[p]; e < gather_start_[p + 1]; ++e) {
       const std::int32_t item = gather_item_[e];
+      // An apart pair's zeros are left out: adding +-0 to a sum that starts at +0 never changes its bits.
+      if (!active_[item >> 1]) continue;
       const PairForce& r = results_[item >> 1];
       if (item & 1) {
         f -= r.force_i;
@@ -114,7 +154,9 @@ void ContactModel::accumulate(const ForceContext& ctx, ParticleState& s) {
   });
 
   std::size_t carrying = 0;
-  for (const PairForce& r : results_) {
+  for (std::size_t k = 0; k < results_.size(); ++k) {
+    if (!active_[k]) continue;  // zeros, see the gather
+    const PairForce& r = results_[k];
     w_viscous_ += r.d_viscous;
     w_plastic_ += r.d_plastic;
     w_friction_ += r.d_friction;
@@ -148,6 +190,7 @@ void ContactModel::restore_history(const std::vector<std::uint8_t>& blob) {
   w_plastic_ = totals[1];
   w_friction_ = totals[2];
   broad_.invalidate();    // rebuilt from x^n at the next accumulate(), then merged with the restored records
+  travel_.reset();        // the restored records have no apart certificates; the travels restart
   gather_start_.clear();  // and the gather lists rebuilt
 }
 

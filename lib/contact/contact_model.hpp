@@ -6,7 +6,8 @@
 // (2) in parallel over candidate pairs (i < j): cheap AABB rejection on the current boxes, then
 // geometry::overlap(world[i], world[j]) (or with j's periodic image when the broad phase is periodic,
 // periodic_image.hpp) with the pair's hint, then evaluate_pair (pair_force.hpp) into a per-pair
-// result; (3) in parallel over particles, each particle sums its pairs' results in ascending pair order and
+// result — unless the pair holds an apart certificate that still holds (apart_certificate.hpp; a pair found apart
+// gets one when it can), then it is skipped, exactly; (3) in parallel over particles, each particle sums its pairs' results in ascending pair order and
 // adds them to state.force / state.torque (fixed, non-free bodies included: their sums are reaction forces).
 // Each particle's sum has a fixed order, so the result is bit-identical for ANY thread count.
 // (4) the dissipation increments are summed serially in pair order into the cumulative totals.
@@ -16,6 +17,7 @@
 #include <memory>
 #include <vector>
 
+#include "contact/body_travel.hpp"
 #include "contact/broad_phase.hpp"
 #include "contact/contact_history.hpp"
 #include "contact/contact_params.hpp"
@@ -61,6 +63,8 @@ class ContactModel final : public ForceTerm {
   std::size_t carrying_contacts() const { return carrying_; }
   /// Candidate pairs whose overlap was computed at the last step (not rejected by the AABB test).
   std::size_t narrow_phase_tests() const { return narrow_tests_; }
+  /// Candidate pairs skipped at the last step because their apart certificate held (params().skip_apart).
+  std::size_t skipped_apart() const { return skipped_; }
 
   /// Cumulative dissipation [J] since construction.
   double dissipated_viscous() const { return w_viscous_; }
@@ -79,15 +83,17 @@ class ContactModel final : public ForceTerm {
   BroadPhase broad_;
   ContactHistory history_;
   std::vector<PairForce> results_;
+  std::vector<std::uint8_t> active_;        ///< per pair: results_ holds this step's result (else it exerts nothing)
+  BodyTravel travel_;                        ///< the bodies' travel bounds for the apart certificates
   std::vector<std::int32_t> gather_start_;  ///< CSR over particles
   std::vector<std::int32_t> gather_item_;   ///< 2 * pair index + side (0: first, 1: second)
-  std::size_t carrying_ = 0, narrow_tests_ = 0;
+  std::size_t carrying_ = 0, narrow_tests_ = 0, skipped_ = 0;
   // The pairs per thread: contiguous ranges of the (key-sorted) records, balanced at each broad-phase rebuild by
   // whether the pair's boxes overlap (a narrow-phase test, weight 1) or not (0.1), and kept until the next, so a
   // record's lines stay with one thread from step to step (core/thread_blocks.hpp; a dynamic schedule moved them
   // between the cores every step). Scheduling only.
   ThreadBlocks pair_blocks_;
-  static constexpr std::size_t kCountStride = 8;  ///< 64 bytes between two threads' test counters
+  static constexpr std::size_t kCountStride = 8;  ///< 64 bytes between two threads' counters (tests, skipped)
   std::vector<std::size_t> thread_tests_;
   double w_viscous_ = 0.0, w_plastic_ = 0.0, w_friction_ = 0.0;
 };

@@ -24,6 +24,9 @@ struct ContactParams {
   /// A body whose AABB extent exceeds this many times the median extent is tested against all others instead
   /// of being binned (walls, the rigid floe) [-].
   double large_body_factor = 4.0;
+  /// Skip the narrow phase of pairs proven apart until their bodies can have closed the gap (apart_certificate.hpp).
+  /// Exact: the same bits either way; off only to check that (verification/contact/test_apart_skip.cpp).
+  bool skip_apart = true;
 
   /// Throws InputError if a value is out of range (k_v <= 0, negative ratios, unknown torque option, skin < 0).
   void validate() const;

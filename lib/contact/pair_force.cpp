@@ -29,6 +29,8 @@ void reset(ContactRecord& rec) {
 }
 }  // namespace
 
+void evaluate_apart(ContactRecord& rec) { reset(rec); }
+
 void evaluate_pair(const PairSettings& s, const geometry::Overlap& ov, const PairKinematics& kin, double dt,
                    ContactRecord& rec, PairForce& out) {
   out = PairForce{};

@@ -35,6 +35,10 @@ struct PairSettings {
   static PairSettings from(const ContactParams& p, const ForceLaw& law);
 };
 
+/// The record of a pair found apart (V <= 0): its history is reset; the pair exerts nothing (evaluate_pair with
+/// such an overlap does exactly this and returns a zero PairForce).
+void evaluate_apart(ContactRecord& rec);
+
 /// Evaluates one contact and updates its record (history and last-evaluation fields). `ov.volume <= 0`
 /// means apart: the history is reset and nothing is exerted. dt [s] is the step.
 void evaluate_pair(const PairSettings& s, const geometry::Overlap& ov, const PairKinematics& kin, double dt,
