@@ -182,8 +182,8 @@ RIDGEDEM_SCALAR_LOOPS ClipResult clip(Polytope& P, const double* s, double eps, 
 // The first clip, straight from A's graph (vertex positions va, distances sv per polyhedron vertex): writes
 // only the kept vertices and the new ones into P, which is what clip() on a copy of the whole graph would
 // leave, without copying the cut-off part (usually most of A) or refilling its slots.
-RIDGEDEM_SCALAR_LOOPS ClipResult first_clip(const VertexGraph& gr, const Vec3* va, const double* sv, double eps,
-                                            int pl, Polytope& P) {
+RIDGEDEM_SCALAR_LOOPS ClipResult first_clip(const VertexGraph& gr, const Vec3* wa, const Vec3& o, const double* sv,
+                                            double eps, int pl, Polytope& P) {
   const int ng = gr.n;
   std::array<std::uint8_t, VertexGraph::kMax> cut, remap;
   int nk = 0, nneg = 0;
@@ -201,7 +201,7 @@ RIDGEDEM_SCALAR_LOOPS ClipResult first_clip(const VertexGraph& gr, const Vec3* v
   for (int i = 0; i < ng; ++i) {
     if (cut[i]) continue;
     const int ik = remap[i];
-    P.x[ik] = va[gr.vertex[i]];
+    P.x[ik] = wa[gr.vertex[i]] - o;
     P.face[ik] = gr.face[i];
     for (int j = 0; j < 3; ++j) {
       const int k = gr.nbr[i][j];
@@ -213,7 +213,7 @@ RIDGEDEM_SCALAR_LOOPS ClipResult first_clip(const VertexGraph& gr, const Vec3* v
       if (nv >= Polytope::kCap) return ClipResult::kOverflow;
       const int n = nv++;
       const int vi = gr.vertex[i], vk = gr.vertex[k];
-      start_new_vertex(P, n, edge_point(va[vi], sv[vi], va[vk], sv[vk]), ik, j, gr.face[i], pl);
+      start_new_vertex(P, n, edge_point(wa[vi] - o, sv[vi], wa[vk] - o, sv[vk]), ik, j, gr.face[i], pl);
       far[n] = static_cast<std::uint8_t>(k);
       far_slot[n] = gr.rev[i][j];
     }
@@ -330,14 +330,16 @@ struct PairFrame {
   double eps = 0.0;   // on-plane tolerance
   Vec3 o;             // local origin (exactly representable shift)
   alignas(16) std::array<double, ConvexPolyhedron::kMaxVertices> ax, ay, az;  // A's vertices as columns
-  std::array<Vec3, ConvexPolyhedron::kMaxVertices> va;                         // A's vertices
   std::array<std::uint8_t, ConvexPolyhedron::kMaxFaces> both;  // A face lying in a B plane, same outward normal
-  std::array<Vec3, kMaxPlanes> nrm;                            // every face plane of the pair: A's, then B's
+  const Vec3* na = nullptr;                                    // A's face normals (world)
+  const Vec3* nb = nullptr;                                    // B's face normals (world)
   std::array<double, ConvexPolyhedron::kMaxFaces> db;          // B's plane offsets in the frame (when anchored)
   std::array<std::array<double, ConvexPolyhedron::kMaxVertices>, 2> row;  // first cutting row + scratch
 
   // B's plane g re-anchored at one of its vertices in the local frame.
-  double anchor(const ConvexPolyhedron& b, int g) const { return nrm[nfa + g].dot(b.vertex(b.face_vertex(g, 0)) - o); }
+  double anchor(const ConvexPolyhedron& b, int g) const { return nb[g].dot(b.vertex(b.face_vertex(g, 0)) - o); }
+  // The normal of plane pl of the pair: A's faces 0 .. nfa−1, then B's.
+  const Vec3& nrm(int pl) const { return pl < nfa ? na[pl] : nb[pl - nfa]; }
 };
 
 // The planes of B that cut A, in clipping order (the first from its table row `first_row`).
@@ -370,16 +372,16 @@ inline bool set_up_frame(const ConvexPolyhedron& a, const ConvexPolyhedron& b, c
   F.eps = kOnPlaneUlps * std::numeric_limits<double>::epsilon() * (size + mag);
   F.o = detail::exact_shift_origin(0.25 * ((loa + hia) + (lob + hib)), mag);
   for (int i = 0; i < F.nva; ++i) {
-    F.va[i] = a.vertex(i) - F.o;
-    F.ax[i] = F.va[i].x();
-    F.ay[i] = F.va[i].y();
-    F.az[i] = F.va[i].z();
+    const Vec3 v = a.vertex(i) - F.o;  // A's vertices in the frame, as columns (first_clip recomputes them)
+    F.ax[i] = v.x();
+    F.ay[i] = v.y();
+    F.az[i] = v.z();
   }
   for (int f = 0; f < F.nfa; ++f) F.both[f] = 0;
   // B's planes are re-anchored in the frame only when needed (anchor()): a plane that the polytope's bounding
   // sphere clears in world coordinates never is (clip_pair).
-  for (int f = 0; f < F.nfa; ++f) F.nrm[f] = a.normal(f);
-  for (int g = 0; g < F.nfb; ++g) F.nrm[F.nfa + g] = b.normal(g);
+  F.na = &a.normal(0);
+  F.nb = &b.normal(0);
   return true;
 }
 
@@ -391,7 +393,7 @@ inline bool plan_from_hint(const ConvexPolyhedron& b, PairFrame& F, OverlapHint*
   const int g = hint->first_cut;
   F.db[g] = F.anchor(b, g);
   int npos, nneg;
-  distance_row(F.ax.data(), F.ay.data(), F.az.data(), F.nva, F.nrm[F.nfa + g], F.db[g], F.eps, F.row[0].data(), npos,
+  distance_row(F.ax.data(), F.ay.data(), F.az.data(), F.nva, F.nb[g], F.db[g], F.eps, F.row[0].data(), npos,
                nneg);
   if (nneg == 0) {  // A lies on or outside this plane of B
     hint->separating_face = static_cast<std::int16_t>(F.nfa + g);
@@ -418,7 +420,7 @@ inline bool plan_from_table(const ConvexPolyhedron& a, const ConvexPolyhedron& b
   int best = -1;
   for (int g = 0; g < nfb; ++g) {
     const int r = best >= 0 ? 1 - plan.first_row : plan.first_row;
-    const Vec3& n = F.nrm[nfa + g];
+    const Vec3& n = F.nb[g];
     F.db[g] = n.dot(b.vertex(b.face_vertex(g, 0)) - o);
     int npos, nneg;
     distance_row(F.ax.data(), F.ay.data(), F.az.data(), nva, n, F.db[g], eps, F.row[r].data(), npos, nneg);
@@ -464,7 +466,7 @@ inline bool clip_pair(const ConvexPolyhedron& a, const ConvexPolyhedron& b, Pair
   if (plan.n == 0) {  // A lies inside every plane of B
     P.nv = gr.n;
     for (int i = 0; i < gr.n; ++i) {
-      P.x[i] = F.va[gr.vertex[i]];
+      P.x[i] = a.vertex(gr.vertex[i]) - F.o;
       P.nbr[i] = gr.nbr[i];
       P.rev[i] = gr.rev[i];
       P.face[i] = gr.face[i];
@@ -480,7 +482,7 @@ inline bool clip_pair(const ConvexPolyhedron& a, const ConvexPolyhedron& b, Pair
   const Vec3 o = F.o;
   for (int k = 0; k < plan.n; ++k) {
     const int g = plan.plane[k];
-    const Vec3& n = F.nrm[nfa + g];
+    const Vec3& n = F.nb[g];
     int npos = 0, nneg = 0, non = 0;  // strictly outside, strictly inside, on the plane
     if (k == 0) {
       npos = nneg = 1;  // it cuts A (4a, 4b); first_clip() classifies
@@ -506,7 +508,7 @@ inline bool clip_pair(const ConvexPolyhedron& a, const ConvexPolyhedron& b, Pair
       }
       continue;
     }
-    const ClipResult r = k == 0    ? first_clip(gr, F.va.data(), F.row[plan.first_row].data(), eps, nfa + g, P)
+    const ClipResult r = k == 0    ? first_clip(gr, &a.vertex(0), o, F.row[plan.first_row].data(), eps, nfa + g, P)
                          : nneg == 0 ? ClipResult::kEmpty
                                      : clip(P, s.data(), eps, nfa + g);
     if (k == 0 && r == ClipResult::kCut) {  // the sphere about the vertex mean of the first cut
@@ -546,7 +548,7 @@ inline bool integrate(Polytope& P, const PairFrame& F, Overlap& out) {
     for (int j0 = 0; j0 < 3; ++j0) {
       if (seen[v0] & (1u << j0)) continue;
       const int pl = P.face[v0][j0];
-      const Vec3& n = F.nrm[pl];
+      const Vec3& n = F.nrm(pl);
       // Counter-clockwise from v0: leave towards nbr[j0], then at each vertex turn as VertexGraph says.
       seen[v0] |= static_cast<std::uint8_t>(1u << j0);
       const Vec3& p0 = P.x[v0];
