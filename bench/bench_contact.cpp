@@ -4,7 +4,8 @@
 // (broad phase, narrow phase, force law, gather, integration) with 1 and 2 OpenMP threads.
 // Counters: contacts = force-carrying contacts, s_per_step = wall time per step (printed with its SI prefix,
 // e.g. 5.1ms), us_per_contact_step = wall µs per step per force-carrying contact (a plain number, e.g. 1.41),
-// candidates = Verlet-list pairs, tested = pairs passed to the narrow phase.
+// candidates = Verlet-list pairs, tested = pairs passed to the narrow phase, skipped_apart = pairs skipped by their
+// apart certificate (contact/apart_certificate.hpp), all at the last step.
 // Run: build/<dir>/bench/bench_contact [--benchmark_filter=...]
 #include <benchmark/benchmark.h>
 #include <omp.h>
@@ -36,6 +37,7 @@ static void BM_VoronoiBox(benchmark::State& st) {
   st.counters["contacts"] = mean_contacts;
   st.counters["candidates"] = static_cast<double>(cm->history().size());
   st.counters["tested"] = static_cast<double>(cm->narrow_phase_tests());
+  st.counters["skipped_apart"] = static_cast<double>(cm->skipped_apart());
   st.counters["s_per_step"] = benchmark::Counter(steps, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   // A plain number in µs: an inverted rate counter is printed as seconds ("2.48567s" for 2.49 µs with the 1e-6
   // scaling used before), so the figure is computed from the loop's own wall time instead.

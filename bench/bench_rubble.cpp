@@ -93,7 +93,7 @@ void BM_RubbleStep(benchmark::State& st) {
     st.SkipWithError(error.c_str());
     return;
   }
-  double steps = 0, contacts = 0, records = 0, tests = 0;
+  double steps = 0, contacts = 0, records = 0, tests = 0, skipped = 0;
   const double c0 = cpu_seconds();
   const auto t0 = std::chrono::steady_clock::now();
   for (auto _ : st) {
@@ -103,6 +103,7 @@ void BM_RubbleStep(benchmark::State& st) {
     contacts += static_cast<double>(cm.carrying_contacts());
     records += static_cast<double>(cm.history().records().size());
     tests += static_cast<double>(cm.narrow_phase_tests());
+    skipped += static_cast<double>(cm.skipped_apart());
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double cpu = cpu_seconds() - c0;
@@ -111,9 +112,11 @@ void BM_RubbleStep(benchmark::State& st) {
   st.counters["us_per_pstep"] = 1e6 * wall / (steps * n);
   st.counters["cpu_us_per_pstep"] = 1e6 * cpu / (steps * n);
   st.counters["us_per_cstep"] = contacts > 0 ? 1e6 * wall / contacts : 0.0;
-  // Per step: candidate pairs (the broad phase's records), narrow-phase tests (boxes overlap), force-carrying.
+  // Per step: candidate pairs (the broad phase's records), narrow-phase tests (boxes overlap), pairs skipped by
+  // their apart certificate (contact/apart_certificate.hpp), force-carrying.
   st.counters["pairs"] = records / steps;
   st.counters["narrow_tests"] = tests / steps;
+  st.counters["skipped_apart"] = skipped / steps;
   st.counters["carrying"] = contacts / steps;
   omp_set_num_threads(omp_get_num_procs());
 }
