@@ -28,6 +28,7 @@ struct ContactRecord {
   std::uint64_t key = 0;            ///< pair_key(i, j), i < j
   geometry::OverlapHint hint{};     ///< narrow-phase temporal-coherence hint
   bool touching = false;            ///< V > 0 at the last evaluation
+  std::int32_t apart_shift = 0;     ///< periodic image shift the apart certificate was made for (cache, below)
   double v_p = 0.0;                 ///< plastic (irrecoverable) overlap volume V_p [m^3]; reset on separation
   double a_ref = 0.0;               ///< reference area A_ref [m^2], fixed when the contact opens
   Vec3 f_t = Vec3::Zero();          ///< tangential spring force on i [N]

@@ -75,15 +75,16 @@ void ContactModel::accumulate(const ForceContext& ctx, ParticleState& s) {
     std::size_t* counts = &thread_tests_[static_cast<std::size_t>(omp_get_thread_num()) * kCountStride];
     ContactRecord& rec = recs[k];
     const std::int32_t i = key_first(rec.key), j = key_second(rec.key);
-    // Apart and cannot have closed the gap since (apart_certificate.hpp): exactly what the test would find.
-    if (skip && T[i] + T[j] < rec.apart_until) {
+    // Periodic boundaries (broad_phase.hpp): the pair may be i with an image of j (periodic_image.hpp).
+    const std::int32_t image = broad_.periodic() ? broad_.shift_of(static_cast<std::size_t>(k), rec.key) : 0;
+    // Apart and cannot have closed the gap since (apart_certificate.hpp): exactly what the test would find. (A
+    // pair keeps its image shift across rebuilds, broad_phase.hpp; the certificate is checked against it anyway.)
+    if (skip && T[i] + T[j] < rec.apart_until && rec.apart_shift == image) {
       active_[k] = 0;
       ++counts[1];
       return;
     }
     geometry::Overlap ov;
-    // Periodic boundaries (broad_phase.hpp): the pair may be i with an image of j (periodic_image.hpp).
-    const std::int32_t image = broad_.periodic() ? broad_.shift_of(static_cast<std::size_t>(k), rec.key) : 0;
     if (image == 0) {
       if (shapes_.aabb[i].overlaps(shapes_.aabb[j])) {
         ++counts[0];
@@ -108,6 +109,7 @@ void ContactModel::accumulate(const ForceContext& ctx, ParticleState& s) {
           gap = geometry::box_gap(bi, bj);
         }
         rec.apart_until = apart_until(T[i], T[j], gap, pair_scale(bi, bj));
+        rec.apart_shift = image;
       }
       return;
     }
