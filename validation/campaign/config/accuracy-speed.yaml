@@ -1,11 +1,12 @@
 # validation/campaign/config/accuracy-speed.yaml — the runs behind validation/accuracy-speed/ (scripts/accuracy-speed):
-# knobs of the step on the reference scene cases/mini (S1 material, h = 0.095 m, 1.5 m ridge length = 2.2 flexural
-# lengths l_c = 0.68 m, pushed 1.6 m at 0.2 m/s; why this scene: validation/accuracy-speed/README.md), paired seeds
-# 1-3 (the same tessellation and edge for every knob of a seed). Knobs (run.dt = "auto" = dt_safety x the spectral
-# estimate, 0.85 x the linear limit since c65f137; the first results, README.md, were made at 0.9 x): ref 0.5 (the
-# reference), half 0.25 (the reference's own convergence check: half its step), auto 0.8 (the default), f1.0, and
-# bound (run.stable_step = "bound": the auto step before the spectral estimate, 0.8 x the lattice bound, about
-# 0.42 x the linear limit).
+# knobs of the step and of the contact torque on the reference scene cases/mini (S1 material, h = 0.095 m, 1.5 m
+# ridge length = 2.2 flexural lengths l_c = 0.68 m, pushed 1.6 m at 0.2 m/s; why this scene:
+# validation/accuracy-speed/README.md), paired seeds 1-30 (the same tessellation and edge for every knob of a
+# seed; 30 pairs because the paired differences of this chaotic pile scatter like unpaired ones and an interval
+# inside s_ref/sqrt(5) needs n >~ 10 t^2). run.fidelity = "paper" (the centroid torque) unless a knob says
+# otherwise; run.dt = "auto" = run.dt_safety x the spectral estimate (0.85 x the linear limit). Knobs: ref 0.5
+# (the reference), half 0.25 (its own convergence check: half its step), auto 0.8 (the default), f1.0, and exact
+# (contact.torque = "exact" at the reference's step: the torque option of issue 14).
 name: accuracy-speed
 fidelities:
   paper: []
@@ -14,17 +15,152 @@ chunk_wall_s: 2400
 figure_data_dir: null
 runs:
   ref-s1: {set: ref, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 1, set_opts: ["run.dt_safety=0.5"], fidelity: paper, delta_end: 1.6}
-  ref-s2: {set: ref, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 2, set_opts: ["run.dt_safety=0.5"], fidelity: paper, delta_end: 1.6}
-  ref-s3: {set: ref, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 3, set_opts: ["run.dt_safety=0.5"], fidelity: paper, delta_end: 1.6}
   half-s1: {set: half, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 1, set_opts: ["run.dt_safety=0.25"], fidelity: paper, delta_end: 1.6}
-  half-s2: {set: half, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 2, set_opts: ["run.dt_safety=0.25"], fidelity: paper, delta_end: 1.6}
-  half-s3: {set: half, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 3, set_opts: ["run.dt_safety=0.25"], fidelity: paper, delta_end: 1.6}
   auto-s1: {set: auto, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 1, set_opts: [], fidelity: paper, delta_end: 1.6}
-  auto-s2: {set: auto, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 2, set_opts: [], fidelity: paper, delta_end: 1.6}
-  auto-s3: {set: auto, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 3, set_opts: [], fidelity: paper, delta_end: 1.6}
   f1.0-s1: {set: f1.0, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 1, set_opts: ["run.dt_safety=1.0"], fidelity: paper, delta_end: 1.6}
+  exact-s1: {set: exact, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 1, set_opts: ["run.dt_safety=0.5", "contact.torque=exact"], fidelity: paper, delta_end: 1.6}
+  ref-s2: {set: ref, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 2, set_opts: ["run.dt_safety=0.5"], fidelity: paper, delta_end: 1.6}
+  half-s2: {set: half, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 2, set_opts: ["run.dt_safety=0.25"], fidelity: paper, delta_end: 1.6}
+  auto-s2: {set: auto, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 2, set_opts: [], fidelity: paper, delta_end: 1.6}
   f1.0-s2: {set: f1.0, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 2, set_opts: ["run.dt_safety=1.0"], fidelity: paper, delta_end: 1.6}
+  exact-s2: {set: exact, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 2, set_opts: ["run.dt_safety=0.5", "contact.torque=exact"], fidelity: paper, delta_end: 1.6}
+  ref-s3: {set: ref, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 3, set_opts: ["run.dt_safety=0.5"], fidelity: paper, delta_end: 1.6}
+  half-s3: {set: half, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 3, set_opts: ["run.dt_safety=0.25"], fidelity: paper, delta_end: 1.6}
+  auto-s3: {set: auto, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 3, set_opts: [], fidelity: paper, delta_end: 1.6}
   f1.0-s3: {set: f1.0, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 3, set_opts: ["run.dt_safety=1.0"], fidelity: paper, delta_end: 1.6}
-  bound-s1: {set: bound, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 1, set_opts: ["run.stable_step=bound"], fidelity: paper, delta_end: 1.6}
-  bound-s2: {set: bound, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 2, set_opts: ["run.stable_step=bound"], fidelity: paper, delta_end: 1.6}
-  bound-s3: {set: bound, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 3, set_opts: ["run.stable_step=bound"], fidelity: paper, delta_end: 1.6}
+  exact-s3: {set: exact, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 3, set_opts: ["run.dt_safety=0.5", "contact.torque=exact"], fidelity: paper, delta_end: 1.6}
+  ref-s4: {set: ref, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 4, set_opts: ["run.dt_safety=0.5"], fidelity: paper, delta_end: 1.6}
+  half-s4: {set: half, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 4, set_opts: ["run.dt_safety=0.25"], fidelity: paper, delta_end: 1.6}
+  auto-s4: {set: auto, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 4, set_opts: [], fidelity: paper, delta_end: 1.6}
+  f1.0-s4: {set: f1.0, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 4, set_opts: ["run.dt_safety=1.0"], fidelity: paper, delta_end: 1.6}
+  exact-s4: {set: exact, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 4, set_opts: ["run.dt_safety=0.5", "contact.torque=exact"], fidelity: paper, delta_end: 1.6}
+  ref-s5: {set: ref, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 5, set_opts: ["run.dt_safety=0.5"], fidelity: paper, delta_end: 1.6}
+  half-s5: {set: half, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 5, set_opts: ["run.dt_safety=0.25"], fidelity: paper, delta_end: 1.6}
+  auto-s5: {set: auto, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 5, set_opts: [], fidelity: paper, delta_end: 1.6}
+  f1.0-s5: {set: f1.0, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 5, set_opts: ["run.dt_safety=1.0"], fidelity: paper, delta_end: 1.6}
+  exact-s5: {set: exact, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 5, set_opts: ["run.dt_safety=0.5", "contact.torque=exact"], fidelity: paper, delta_end: 1.6}
+  ref-s6: {set: ref, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 6, set_opts: ["run.dt_safety=0.5"], fidelity: paper, delta_end: 1.6}
+  half-s6: {set: half, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 6, set_opts: ["run.dt_safety=0.25"], fidelity: paper, delta_end: 1.6}
+  auto-s6: {set: auto, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 6, set_opts: [], fidelity: paper, delta_end: 1.6}
+  f1.0-s6: {set: f1.0, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 6, set_opts: ["run.dt_safety=1.0"], fidelity: paper, delta_end: 1.6}
+  exact-s6: {set: exact, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 6, set_opts: ["run.dt_safety=0.5", "contact.torque=exact"], fidelity: paper, delta_end: 1.6}
+  ref-s7: {set: ref, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 7, set_opts: ["run.dt_safety=0.5"], fidelity: paper, delta_end: 1.6}
+  half-s7: {set: half, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 7, set_opts: ["run.dt_safety=0.25"], fidelity: paper, delta_end: 1.6}
+  auto-s7: {set: auto, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 7, set_opts: [], fidelity: paper, delta_end: 1.6}
+  f1.0-s7: {set: f1.0, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 7, set_opts: ["run.dt_safety=1.0"], fidelity: paper, delta_end: 1.6}
+  exact-s7: {set: exact, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 7, set_opts: ["run.dt_safety=0.5", "contact.torque=exact"], fidelity: paper, delta_end: 1.6}
+  ref-s8: {set: ref, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 8, set_opts: ["run.dt_safety=0.5"], fidelity: paper, delta_end: 1.6}
+  half-s8: {set: half, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 8, set_opts: ["run.dt_safety=0.25"], fidelity: paper, delta_end: 1.6}
+  auto-s8: {set: auto, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 8, set_opts: [], fidelity: paper, delta_end: 1.6}
+  f1.0-s8: {set: f1.0, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 8, set_opts: ["run.dt_safety=1.0"], fidelity: paper, delta_end: 1.6}
+  exact-s8: {set: exact, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 8, set_opts: ["run.dt_safety=0.5", "contact.torque=exact"], fidelity: paper, delta_end: 1.6}
+  ref-s9: {set: ref, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 9, set_opts: ["run.dt_safety=0.5"], fidelity: paper, delta_end: 1.6}
+  half-s9: {set: half, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 9, set_opts: ["run.dt_safety=0.25"], fidelity: paper, delta_end: 1.6}
+  auto-s9: {set: auto, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 9, set_opts: [], fidelity: paper, delta_end: 1.6}
+  f1.0-s9: {set: f1.0, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 9, set_opts: ["run.dt_safety=1.0"], fidelity: paper, delta_end: 1.6}
+  exact-s9: {set: exact, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 9, set_opts: ["run.dt_safety=0.5", "contact.torque=exact"], fidelity: paper, delta_end: 1.6}
+  ref-s10: {set: ref, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 10, set_opts: ["run.dt_safety=0.5"], fidelity: paper, delta_end: 1.6}
+  half-s10: {set: half, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 10, set_opts: ["run.dt_safety=0.25"], fidelity: paper, delta_end: 1.6}
+  auto-s10: {set: auto, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 10, set_opts: [], fidelity: paper, delta_end: 1.6}
+  f1.0-s10: {set: f1.0, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 10, set_opts: ["run.dt_safety=1.0"], fidelity: paper, delta_end: 1.6}
+  exact-s10: {set: exact, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 10, set_opts: ["run.dt_safety=0.5", "contact.torque=exact"], fidelity: paper, delta_end: 1.6}
+  ref-s11: {set: ref, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 11, set_opts: ["run.dt_safety=0.5"], fidelity: paper, delta_end: 1.6}
+  half-s11: {set: half, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 11, set_opts: ["run.dt_safety=0.25"], fidelity: paper, delta_end: 1.6}
+  auto-s11: {set: auto, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 11, set_opts: [], fidelity: paper, delta_end: 1.6}
+  f1.0-s11: {set: f1.0, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 11, set_opts: ["run.dt_safety=1.0"], fidelity: paper, delta_end: 1.6}
+  exact-s11: {set: exact, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 11, set_opts: ["run.dt_safety=0.5", "contact.torque=exact"], fidelity: paper, delta_end: 1.6}
+  ref-s12: {set: ref, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 12, set_opts: ["run.dt_safety=0.5"], fidelity: paper, delta_end: 1.6}
+  half-s12: {set: half, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 12, set_opts: ["run.dt_safety=0.25"], fidelity: paper, delta_end: 1.6}
+  auto-s12: {set: auto, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 12, set_opts: [], fidelity: paper, delta_end: 1.6}
+  f1.0-s12: {set: f1.0, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 12, set_opts: ["run.dt_safety=1.0"], fidelity: paper, delta_end: 1.6}
+  exact-s12: {set: exact, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 12, set_opts: ["run.dt_safety=0.5", "contact.torque=exact"], fidelity: paper, delta_end: 1.6}
+  ref-s13: {set: ref, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 13, set_opts: ["run.dt_safety=0.5"], fidelity: paper, delta_end: 1.6}
+  half-s13: {set: half, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 13, set_opts: ["run.dt_safety=0.25"], fidelity: paper, delta_end: 1.6}
+  auto-s13: {set: auto, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 13, set_opts: [], fidelity: paper, delta_end: 1.6}
+  f1.0-s13: {set: f1.0, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 13, set_opts: ["run.dt_safety=1.0"], fidelity: paper, delta_end: 1.6}
+  exact-s13: {set: exact, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 13, set_opts: ["run.dt_safety=0.5", "contact.torque=exact"], fidelity: paper, delta_end: 1.6}
+  ref-s14: {set: ref, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 14, set_opts: ["run.dt_safety=0.5"], fidelity: paper, delta_end: 1.6}
+  half-s14: {set: half, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 14, set_opts: ["run.dt_safety=0.25"], fidelity: paper, delta_end: 1.6}
+  auto-s14: {set: auto, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 14, set_opts: [], fidelity: paper, delta_end: 1.6}
+  f1.0-s14: {set: f1.0, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 14, set_opts: ["run.dt_safety=1.0"], fidelity: paper, delta_end: 1.6}
+  exact-s14: {set: exact, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 14, set_opts: ["run.dt_safety=0.5", "contact.torque=exact"], fidelity: paper, delta_end: 1.6}
+  ref-s15: {set: ref, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 15, set_opts: ["run.dt_safety=0.5"], fidelity: paper, delta_end: 1.6}
+  half-s15: {set: half, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 15, set_opts: ["run.dt_safety=0.25"], fidelity: paper, delta_end: 1.6}
+  auto-s15: {set: auto, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 15, set_opts: [], fidelity: paper, delta_end: 1.6}
+  f1.0-s15: {set: f1.0, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 15, set_opts: ["run.dt_safety=1.0"], fidelity: paper, delta_end: 1.6}
+  exact-s15: {set: exact, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 15, set_opts: ["run.dt_safety=0.5", "contact.torque=exact"], fidelity: paper, delta_end: 1.6}
+  ref-s16: {set: ref, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 16, set_opts: ["run.dt_safety=0.5"], fidelity: paper, delta_end: 1.6}
+  half-s16: {set: half, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 16, set_opts: ["run.dt_safety=0.25"], fidelity: paper, delta_end: 1.6}
+  auto-s16: {set: auto, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 16, set_opts: [], fidelity: paper, delta_end: 1.6}
+  f1.0-s16: {set: f1.0, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 16, set_opts: ["run.dt_safety=1.0"], fidelity: paper, delta_end: 1.6}
+  exact-s16: {set: exact, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 16, set_opts: ["run.dt_safety=0.5", "contact.torque=exact"], fidelity: paper, delta_end: 1.6}
+  ref-s17: {set: ref, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 17, set_opts: ["run.dt_safety=0.5"], fidelity: paper, delta_end: 1.6}
+  half-s17: {set: half, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 17, set_opts: ["run.dt_safety=0.25"], fidelity: paper, delta_end: 1.6}
+  auto-s17: {set: auto, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 17, set_opts: [], fidelity: paper, delta_end: 1.6}
+  f1.0-s17: {set: f1.0, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 17, set_opts: ["run.dt_safety=1.0"], fidelity: paper, delta_end: 1.6}
+  exact-s17: {set: exact, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 17, set_opts: ["run.dt_safety=0.5", "contact.torque=exact"], fidelity: paper, delta_end: 1.6}
+  ref-s18: {set: ref, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 18, set_opts: ["run.dt_safety=0.5"], fidelity: paper, delta_end: 1.6}
+  half-s18: {set: half, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 18, set_opts: ["run.dt_safety=0.25"], fidelity: paper, delta_end: 1.6}
+  auto-s18: {set: auto, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 18, set_opts: [], fidelity: paper, delta_end: 1.6}
+  f1.0-s18: {set: f1.0, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 18, set_opts: ["run.dt_safety=1.0"], fidelity: paper, delta_end: 1.6}
+  exact-s18: {set: exact, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 18, set_opts: ["run.dt_safety=0.5", "contact.torque=exact"], fidelity: paper, delta_end: 1.6}
+  ref-s19: {set: ref, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 19, set_opts: ["run.dt_safety=0.5"], fidelity: paper, delta_end: 1.6}
+  half-s19: {set: half, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 19, set_opts: ["run.dt_safety=0.25"], fidelity: paper, delta_end: 1.6}
+  auto-s19: {set: auto, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 19, set_opts: [], fidelity: paper, delta_end: 1.6}
+  f1.0-s19: {set: f1.0, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 19, set_opts: ["run.dt_safety=1.0"], fidelity: paper, delta_end: 1.6}
+  exact-s19: {set: exact, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 19, set_opts: ["run.dt_safety=0.5", "contact.torque=exact"], fidelity: paper, delta_end: 1.6}
+  ref-s20: {set: ref, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 20, set_opts: ["run.dt_safety=0.5"], fidelity: paper, delta_end: 1.6}
+  half-s20: {set: half, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 20, set_opts: ["run.dt_safety=0.25"], fidelity: paper, delta_end: 1.6}
+  auto-s20: {set: auto, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 20, set_opts: [], fidelity: paper, delta_end: 1.6}
+  f1.0-s20: {set: f1.0, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 20, set_opts: ["run.dt_safety=1.0"], fidelity: paper, delta_end: 1.6}
+  exact-s20: {set: exact, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 20, set_opts: ["run.dt_safety=0.5", "contact.torque=exact"], fidelity: paper, delta_end: 1.6}
+  ref-s21: {set: ref, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 21, set_opts: ["run.dt_safety=0.5"], fidelity: paper, delta_end: 1.6}
+  half-s21: {set: half, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 21, set_opts: ["run.dt_safety=0.25"], fidelity: paper, delta_end: 1.6}
+  auto-s21: {set: auto, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 21, set_opts: [], fidelity: paper, delta_end: 1.6}
+  f1.0-s21: {set: f1.0, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 21, set_opts: ["run.dt_safety=1.0"], fidelity: paper, delta_end: 1.6}
+  exact-s21: {set: exact, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 21, set_opts: ["run.dt_safety=0.5", "contact.torque=exact"], fidelity: paper, delta_end: 1.6}
+  ref-s22: {set: ref, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 22, set_opts: ["run.dt_safety=0.5"], fidelity: paper, delta_end: 1.6}
+  half-s22: {set: half, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 22, set_opts: ["run.dt_safety=0.25"], fidelity: paper, delta_end: 1.6}
+  auto-s22: {set: auto, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 22, set_opts: [], fidelity: paper, delta_end: 1.6}
+  f1.0-s22: {set: f1.0, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 22, set_opts: ["run.dt_safety=1.0"], fidelity: paper, delta_end: 1.6}
+  exact-s22: {set: exact, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 22, set_opts: ["run.dt_safety=0.5", "contact.torque=exact"], fidelity: paper, delta_end: 1.6}
+  ref-s23: {set: ref, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 23, set_opts: ["run.dt_safety=0.5"], fidelity: paper, delta_end: 1.6}
+  half-s23: {set: half, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 23, set_opts: ["run.dt_safety=0.25"], fidelity: paper, delta_end: 1.6}
+  auto-s23: {set: auto, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 23, set_opts: [], fidelity: paper, delta_end: 1.6}
+  f1.0-s23: {set: f1.0, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 23, set_opts: ["run.dt_safety=1.0"], fidelity: paper, delta_end: 1.6}
+  exact-s23: {set: exact, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 23, set_opts: ["run.dt_safety=0.5", "contact.torque=exact"], fidelity: paper, delta_end: 1.6}
+  ref-s24: {set: ref, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 24, set_opts: ["run.dt_safety=0.5"], fidelity: paper, delta_end: 1.6}
+  half-s24: {set: half, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 24, set_opts: ["run.dt_safety=0.25"], fidelity: paper, delta_end: 1.6}
+  auto-s24: {set: auto, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 24, set_opts: [], fidelity: paper, delta_end: 1.6}
+  f1.0-s24: {set: f1.0, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 24, set_opts: ["run.dt_safety=1.0"], fidelity: paper, delta_end: 1.6}
+  exact-s24: {set: exact, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 24, set_opts: ["run.dt_safety=0.5", "contact.torque=exact"], fidelity: paper, delta_end: 1.6}
+  ref-s25: {set: ref, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 25, set_opts: ["run.dt_safety=0.5"], fidelity: paper, delta_end: 1.6}
+  half-s25: {set: half, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 25, set_opts: ["run.dt_safety=0.25"], fidelity: paper, delta_end: 1.6}
+  auto-s25: {set: auto, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 25, set_opts: [], fidelity: paper, delta_end: 1.6}
+  f1.0-s25: {set: f1.0, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 25, set_opts: ["run.dt_safety=1.0"], fidelity: paper, delta_end: 1.6}
+  exact-s25: {set: exact, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 25, set_opts: ["run.dt_safety=0.5", "contact.torque=exact"], fidelity: paper, delta_end: 1.6}
+  ref-s26: {set: ref, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 26, set_opts: ["run.dt_safety=0.5"], fidelity: paper, delta_end: 1.6}
+  half-s26: {set: half, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 26, set_opts: ["run.dt_safety=0.25"], fidelity: paper, delta_end: 1.6}
+  auto-s26: {set: auto, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 26, set_opts: [], fidelity: paper, delta_end: 1.6}
+  f1.0-s26: {set: f1.0, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 26, set_opts: ["run.dt_safety=1.0"], fidelity: paper, delta_end: 1.6}
+  exact-s26: {set: exact, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 26, set_opts: ["run.dt_safety=0.5", "contact.torque=exact"], fidelity: paper, delta_end: 1.6}
+  ref-s27: {set: ref, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 27, set_opts: ["run.dt_safety=0.5"], fidelity: paper, delta_end: 1.6}
+  half-s27: {set: half, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 27, set_opts: ["run.dt_safety=0.25"], fidelity: paper, delta_end: 1.6}
+  auto-s27: {set: auto, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 27, set_opts: [], fidelity: paper, delta_end: 1.6}
+  f1.0-s27: {set: f1.0, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 27, set_opts: ["run.dt_safety=1.0"], fidelity: paper, delta_end: 1.6}
+  exact-s27: {set: exact, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 27, set_opts: ["run.dt_safety=0.5", "contact.torque=exact"], fidelity: paper, delta_end: 1.6}
+  ref-s28: {set: ref, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 28, set_opts: ["run.dt_safety=0.5"], fidelity: paper, delta_end: 1.6}
+  half-s28: {set: half, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 28, set_opts: ["run.dt_safety=0.25"], fidelity: paper, delta_end: 1.6}
+  auto-s28: {set: auto, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 28, set_opts: [], fidelity: paper, delta_end: 1.6}
+  f1.0-s28: {set: f1.0, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 28, set_opts: ["run.dt_safety=1.0"], fidelity: paper, delta_end: 1.6}
+  exact-s28: {set: exact, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 28, set_opts: ["run.dt_safety=0.5", "contact.torque=exact"], fidelity: paper, delta_end: 1.6}
+  ref-s29: {set: ref, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 29, set_opts: ["run.dt_safety=0.5"], fidelity: paper, delta_end: 1.6}
+  half-s29: {set: half, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 29, set_opts: ["run.dt_safety=0.25"], fidelity: paper, delta_end: 1.6}
+  auto-s29: {set: auto, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 29, set_opts: [], fidelity: paper, delta_end: 1.6}
+  f1.0-s29: {set: f1.0, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 29, set_opts: ["run.dt_safety=1.0"], fidelity: paper, delta_end: 1.6}
+  exact-s29: {set: exact, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 29, set_opts: ["run.dt_safety=0.5", "contact.torque=exact"], fidelity: paper, delta_end: 1.6}
+  ref-s30: {set: ref, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 30, set_opts: ["run.dt_safety=0.5"], fidelity: paper, delta_end: 1.6}
+  half-s30: {set: half, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 30, set_opts: ["run.dt_safety=0.25"], fidelity: paper, delta_end: 1.6}
+  auto-s30: {set: auto, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 30, set_opts: [], fidelity: paper, delta_end: 1.6}
+  f1.0-s30: {set: f1.0, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 30, set_opts: ["run.dt_safety=1.0"], fidelity: paper, delta_end: 1.6}
+  exact-s30: {set: exact, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 30, set_opts: ["run.dt_safety=0.5", "contact.torque=exact"], fidelity: paper, delta_end: 1.6}
