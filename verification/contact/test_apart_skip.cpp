@@ -92,6 +92,16 @@ std::pair<int, std::size_t> step_together(Run& on, Run& off, int steps) {
   return {onset, skipped};
 }
 
+/// The contact model (skip on or off) and a Simulation at dt without the guard, on `sys`.
+Run start(integrate::System sys, bool skip, double dt) {
+  Run r;
+  r.cm = add_contact(sys, pair_params(skip));
+  auto sp = sim_params(dt);
+  sp.guard.enabled = false;
+  r.sim = std::make_unique<integrate::Simulation>(std::move(sys), sp);
+  return r;
+}
+
 }  // namespace
 
 TEST_CASE("a box approaching a wall: same onset step and bits with and without the skip", "[contact][skip]") {
@@ -103,12 +113,7 @@ TEST_CASE("a box approaching a wall: same onset step and bits with and without t
     add_body(sys, posed_box(Vec3(0.2, 0.15, 0.15), Vec3(-0.2 - gap, 0.02, -0.01)), 930.0, Motion::free,
              Vec3(v0, 0, 0));
     add_body(sys, posed_box(Vec3(0.25, 1, 1), Vec3(0.25, 0, 0)), 930.0, Motion::fixed);
-    Run r;
-    r.cm = add_contact(sys, pair_params(skip));
-    auto sp = sim_params(dt);
-    sp.guard.enabled = false;
-    r.sim = std::make_unique<integrate::Simulation>(std::move(sys), sp);
-    return r;
+    return start(std::move(sys), skip, dt);
   };
   Run on = make(true), off = make(false);
   const auto [onset, skipped] = step_together(on, off, 120);
@@ -129,12 +134,7 @@ TEST_CASE("a spinning plank reaching a box by rotation: same bits with and witho
              Vec3(0, 0, w));
     // Box |x| < 0.05, 0.32 < y < 0.52: inside the circle the plank's ends sweep (radius ~0.5).
     add_body(sys, posed_box(Vec3(0.05, 0.1, 0.05), Vec3(0.0, 0.42, 0.0)), 930.0, Motion::fixed);
-    Run r;
-    r.cm = add_contact(sys, pair_params(skip));
-    auto sp = sim_params(dt);
-    sp.guard.enabled = false;
-    r.sim = std::make_unique<integrate::Simulation>(std::move(sys), sp);
-    return r;
+    return start(std::move(sys), skip, dt);
   };
   Run on = make(true), off = make(false);
   const auto [onset, skipped] = step_together(on, off, 9000);  // a quarter turn takes ~7850 steps
