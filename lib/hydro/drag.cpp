@@ -104,12 +104,13 @@ void Drag::accumulate(const ForceContext& ctx, ParticleState& state) {
         if (zmin >= zw) continue;  // dry
         const Vec3& nf = world.normal(f);
         face.n = m;
-        double umax = 0.0;
+        double umax = 0.0, umin = 0.0;
         for (int k = 0; k < m; ++k) {
           const int vk = world.face_vertex(f, k);
           face.p[k] = world.vertex(vk);
           face.u[k] = (v + w.cross(face.p[k] - x)).dot(nf);
           umax = std::max(umax, face.u[k]);
+          umin = std::min(umin, face.u[k]);
         }
         if (umax <= 0.0) continue;  // retreating everywhere
         const Poly* wetted = &face;
@@ -117,11 +118,16 @@ void Drag::accumulate(const ForceContext& ctx, ParticleState& state) {
           clip(face, wet, [zw](const Poly& P, int k) { return P.p[k].z() - zw; });
           wetted = &wet;
         }
-        clip(*wetted, adv, [](const Poly& P, int k) { return -P.u[k]; });  // keep u_n >= 0
-        if (adv.n < 3) continue;
+        // Keep u_n >= 0; advancing everywhere (umin = 0 with every u >= 0), the clip would copy the polygon as is.
+        const Poly* advancing = wetted;
+        if (umin < 0.0) {
+          clip(*wetted, adv, [](const Poly& P, int k) { return -P.u[k]; });
+          advancing = &adv;
+        }
+        if (advancing->n < 3) continue;
         double I0;
         Vec3 I1;
-        integrate(adv, nf, x, I0, I1);
+        integrate(*advancing, nf, x, I0, I1);
         f_new += (-half_rho_cd * I0) * nf;
         t_new += (-half_rho_cd) * I1.cross(nf);
       }
