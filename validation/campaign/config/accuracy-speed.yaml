@@ -6,7 +6,11 @@
 # inside s_ref/sqrt(5) needs n >~ 10 t^2). run.fidelity = "paper" (the centroid torque) unless a knob says
 # otherwise; run.dt = "auto" = run.dt_safety x the spectral estimate (0.85 x the linear limit). Knobs: ref 0.5
 # (the reference), half 0.25 (its own convergence check: half its step), auto 0.8 (the default), f1.0, and exact
-# (contact.torque = "exact" at the reference's step: the torque option of issue 14).
+# (contact.torque = "exact" at the reference's step: the torque option of issue 14); at the reference's step: v0.1 and
+# v0.05 (ridging.velocity 0.1 and 0.05 m/s, the paper's push speed, against the reference's 0.2: the model has no
+# added mass, so this tests the model's own speed dependence), linear (contact.law = "volume_linear"); and unpaired
+# (paired: false — another cell size is another lattice), cs1.0 and cs2.0 (ridging.cell_size_ratio 1.0 and 2.0
+# against 1.5; the model derives the beam sections, G_f per beam and k_V = E / l_c from the cells: lib/MODEL.md).
 name: accuracy-speed
 fidelities:
   paper: []
@@ -164,3 +168,113 @@ runs:
   auto-s30: {set: auto, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 30, set_opts: [], fidelity: paper, delta_end: 1.6}
   f1.0-s30: {set: f1.0, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 30, set_opts: ["run.dt_safety=1.0"], fidelity: paper, delta_end: 1.6}
   exact-s30: {set: exact, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 30, set_opts: ["run.dt_safety=0.5", "contact.torque=exact"], fidelity: paper, delta_end: 1.6}
+  v0.1-s1: {set: v0.1, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 1, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.1"], fidelity: paper, delta_end: 1.6}
+  v0.05-s1: {set: v0.05, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 1, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.05"], fidelity: paper, delta_end: 1.6}
+  linear-s1: {set: linear, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 1, set_opts: ["run.dt_safety=0.5", "contact.law=volume_linear"], fidelity: paper, delta_end: 1.6}
+  v0.1-s2: {set: v0.1, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 2, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.1"], fidelity: paper, delta_end: 1.6}
+  v0.05-s2: {set: v0.05, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 2, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.05"], fidelity: paper, delta_end: 1.6}
+  linear-s2: {set: linear, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 2, set_opts: ["run.dt_safety=0.5", "contact.law=volume_linear"], fidelity: paper, delta_end: 1.6}
+  v0.1-s3: {set: v0.1, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 3, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.1"], fidelity: paper, delta_end: 1.6}
+  v0.05-s3: {set: v0.05, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 3, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.05"], fidelity: paper, delta_end: 1.6}
+  linear-s3: {set: linear, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 3, set_opts: ["run.dt_safety=0.5", "contact.law=volume_linear"], fidelity: paper, delta_end: 1.6}
+  v0.1-s4: {set: v0.1, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 4, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.1"], fidelity: paper, delta_end: 1.6}
+  v0.05-s4: {set: v0.05, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 4, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.05"], fidelity: paper, delta_end: 1.6}
+  linear-s4: {set: linear, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 4, set_opts: ["run.dt_safety=0.5", "contact.law=volume_linear"], fidelity: paper, delta_end: 1.6}
+  v0.1-s5: {set: v0.1, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 5, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.1"], fidelity: paper, delta_end: 1.6}
+  v0.05-s5: {set: v0.05, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 5, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.05"], fidelity: paper, delta_end: 1.6}
+  linear-s5: {set: linear, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 5, set_opts: ["run.dt_safety=0.5", "contact.law=volume_linear"], fidelity: paper, delta_end: 1.6}
+  v0.1-s6: {set: v0.1, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 6, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.1"], fidelity: paper, delta_end: 1.6}
+  v0.05-s6: {set: v0.05, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 6, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.05"], fidelity: paper, delta_end: 1.6}
+  linear-s6: {set: linear, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 6, set_opts: ["run.dt_safety=0.5", "contact.law=volume_linear"], fidelity: paper, delta_end: 1.6}
+  v0.1-s7: {set: v0.1, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 7, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.1"], fidelity: paper, delta_end: 1.6}
+  v0.05-s7: {set: v0.05, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 7, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.05"], fidelity: paper, delta_end: 1.6}
+  linear-s7: {set: linear, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 7, set_opts: ["run.dt_safety=0.5", "contact.law=volume_linear"], fidelity: paper, delta_end: 1.6}
+  v0.1-s8: {set: v0.1, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 8, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.1"], fidelity: paper, delta_end: 1.6}
+  v0.05-s8: {set: v0.05, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 8, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.05"], fidelity: paper, delta_end: 1.6}
+  linear-s8: {set: linear, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 8, set_opts: ["run.dt_safety=0.5", "contact.law=volume_linear"], fidelity: paper, delta_end: 1.6}
+  v0.1-s9: {set: v0.1, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 9, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.1"], fidelity: paper, delta_end: 1.6}
+  v0.05-s9: {set: v0.05, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 9, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.05"], fidelity: paper, delta_end: 1.6}
+  linear-s9: {set: linear, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 9, set_opts: ["run.dt_safety=0.5", "contact.law=volume_linear"], fidelity: paper, delta_end: 1.6}
+  v0.1-s10: {set: v0.1, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 10, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.1"], fidelity: paper, delta_end: 1.6}
+  v0.05-s10: {set: v0.05, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 10, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.05"], fidelity: paper, delta_end: 1.6}
+  linear-s10: {set: linear, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 10, set_opts: ["run.dt_safety=0.5", "contact.law=volume_linear"], fidelity: paper, delta_end: 1.6}
+  v0.1-s11: {set: v0.1, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 11, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.1"], fidelity: paper, delta_end: 1.6}
+  v0.05-s11: {set: v0.05, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 11, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.05"], fidelity: paper, delta_end: 1.6}
+  linear-s11: {set: linear, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 11, set_opts: ["run.dt_safety=0.5", "contact.law=volume_linear"], fidelity: paper, delta_end: 1.6}
+  v0.1-s12: {set: v0.1, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 12, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.1"], fidelity: paper, delta_end: 1.6}
+  v0.05-s12: {set: v0.05, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 12, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.05"], fidelity: paper, delta_end: 1.6}
+  linear-s12: {set: linear, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 12, set_opts: ["run.dt_safety=0.5", "contact.law=volume_linear"], fidelity: paper, delta_end: 1.6}
+  v0.1-s13: {set: v0.1, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 13, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.1"], fidelity: paper, delta_end: 1.6}
+  v0.05-s13: {set: v0.05, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 13, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.05"], fidelity: paper, delta_end: 1.6}
+  linear-s13: {set: linear, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 13, set_opts: ["run.dt_safety=0.5", "contact.law=volume_linear"], fidelity: paper, delta_end: 1.6}
+  v0.1-s14: {set: v0.1, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 14, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.1"], fidelity: paper, delta_end: 1.6}
+  v0.05-s14: {set: v0.05, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 14, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.05"], fidelity: paper, delta_end: 1.6}
+  linear-s14: {set: linear, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 14, set_opts: ["run.dt_safety=0.5", "contact.law=volume_linear"], fidelity: paper, delta_end: 1.6}
+  v0.1-s15: {set: v0.1, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 15, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.1"], fidelity: paper, delta_end: 1.6}
+  v0.05-s15: {set: v0.05, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 15, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.05"], fidelity: paper, delta_end: 1.6}
+  linear-s15: {set: linear, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 15, set_opts: ["run.dt_safety=0.5", "contact.law=volume_linear"], fidelity: paper, delta_end: 1.6}
+  v0.1-s16: {set: v0.1, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 16, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.1"], fidelity: paper, delta_end: 1.6}
+  v0.05-s16: {set: v0.05, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 16, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.05"], fidelity: paper, delta_end: 1.6}
+  linear-s16: {set: linear, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 16, set_opts: ["run.dt_safety=0.5", "contact.law=volume_linear"], fidelity: paper, delta_end: 1.6}
+  v0.1-s17: {set: v0.1, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 17, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.1"], fidelity: paper, delta_end: 1.6}
+  v0.05-s17: {set: v0.05, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 17, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.05"], fidelity: paper, delta_end: 1.6}
+  linear-s17: {set: linear, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 17, set_opts: ["run.dt_safety=0.5", "contact.law=volume_linear"], fidelity: paper, delta_end: 1.6}
+  v0.1-s18: {set: v0.1, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 18, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.1"], fidelity: paper, delta_end: 1.6}
+  v0.05-s18: {set: v0.05, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 18, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.05"], fidelity: paper, delta_end: 1.6}
+  linear-s18: {set: linear, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 18, set_opts: ["run.dt_safety=0.5", "contact.law=volume_linear"], fidelity: paper, delta_end: 1.6}
+  v0.1-s19: {set: v0.1, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 19, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.1"], fidelity: paper, delta_end: 1.6}
+  v0.05-s19: {set: v0.05, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 19, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.05"], fidelity: paper, delta_end: 1.6}
+  linear-s19: {set: linear, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 19, set_opts: ["run.dt_safety=0.5", "contact.law=volume_linear"], fidelity: paper, delta_end: 1.6}
+  v0.1-s20: {set: v0.1, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 20, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.1"], fidelity: paper, delta_end: 1.6}
+  v0.05-s20: {set: v0.05, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 20, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.05"], fidelity: paper, delta_end: 1.6}
+  linear-s20: {set: linear, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 20, set_opts: ["run.dt_safety=0.5", "contact.law=volume_linear"], fidelity: paper, delta_end: 1.6}
+  v0.1-s21: {set: v0.1, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 21, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.1"], fidelity: paper, delta_end: 1.6}
+  v0.05-s21: {set: v0.05, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 21, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.05"], fidelity: paper, delta_end: 1.6}
+  linear-s21: {set: linear, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 21, set_opts: ["run.dt_safety=0.5", "contact.law=volume_linear"], fidelity: paper, delta_end: 1.6}
+  v0.1-s22: {set: v0.1, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 22, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.1"], fidelity: paper, delta_end: 1.6}
+  v0.05-s22: {set: v0.05, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 22, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.05"], fidelity: paper, delta_end: 1.6}
+  linear-s22: {set: linear, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 22, set_opts: ["run.dt_safety=0.5", "contact.law=volume_linear"], fidelity: paper, delta_end: 1.6}
+  v0.1-s23: {set: v0.1, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 23, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.1"], fidelity: paper, delta_end: 1.6}
+  v0.05-s23: {set: v0.05, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 23, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.05"], fidelity: paper, delta_end: 1.6}
+  linear-s23: {set: linear, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 23, set_opts: ["run.dt_safety=0.5", "contact.law=volume_linear"], fidelity: paper, delta_end: 1.6}
+  v0.1-s24: {set: v0.1, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 24, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.1"], fidelity: paper, delta_end: 1.6}
+  v0.05-s24: {set: v0.05, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 24, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.05"], fidelity: paper, delta_end: 1.6}
+  linear-s24: {set: linear, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 24, set_opts: ["run.dt_safety=0.5", "contact.law=volume_linear"], fidelity: paper, delta_end: 1.6}
+  v0.1-s25: {set: v0.1, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 25, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.1"], fidelity: paper, delta_end: 1.6}
+  v0.05-s25: {set: v0.05, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 25, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.05"], fidelity: paper, delta_end: 1.6}
+  linear-s25: {set: linear, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 25, set_opts: ["run.dt_safety=0.5", "contact.law=volume_linear"], fidelity: paper, delta_end: 1.6}
+  v0.1-s26: {set: v0.1, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 26, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.1"], fidelity: paper, delta_end: 1.6}
+  v0.05-s26: {set: v0.05, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 26, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.05"], fidelity: paper, delta_end: 1.6}
+  linear-s26: {set: linear, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 26, set_opts: ["run.dt_safety=0.5", "contact.law=volume_linear"], fidelity: paper, delta_end: 1.6}
+  v0.1-s27: {set: v0.1, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 27, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.1"], fidelity: paper, delta_end: 1.6}
+  v0.05-s27: {set: v0.05, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 27, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.05"], fidelity: paper, delta_end: 1.6}
+  linear-s27: {set: linear, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 27, set_opts: ["run.dt_safety=0.5", "contact.law=volume_linear"], fidelity: paper, delta_end: 1.6}
+  v0.1-s28: {set: v0.1, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 28, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.1"], fidelity: paper, delta_end: 1.6}
+  v0.05-s28: {set: v0.05, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 28, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.05"], fidelity: paper, delta_end: 1.6}
+  linear-s28: {set: linear, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 28, set_opts: ["run.dt_safety=0.5", "contact.law=volume_linear"], fidelity: paper, delta_end: 1.6}
+  v0.1-s29: {set: v0.1, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 29, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.1"], fidelity: paper, delta_end: 1.6}
+  v0.05-s29: {set: v0.05, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 29, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.05"], fidelity: paper, delta_end: 1.6}
+  linear-s29: {set: linear, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 29, set_opts: ["run.dt_safety=0.5", "contact.law=volume_linear"], fidelity: paper, delta_end: 1.6}
+  v0.1-s30: {set: v0.1, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 30, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.1"], fidelity: paper, delta_end: 1.6}
+  v0.05-s30: {set: v0.05, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 30, set_opts: ["run.dt_safety=0.5", "ridging.velocity=0.05"], fidelity: paper, delta_end: 1.6}
+  linear-s30: {set: linear, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 30, set_opts: ["run.dt_safety=0.5", "contact.law=volume_linear"], fidelity: paper, delta_end: 1.6}
+  cs1.0-s1: {set: cs1.0, paired: false, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 1, set_opts: ["run.dt_safety=0.5", "ridging.cell_size_ratio=1.0"], fidelity: paper, delta_end: 1.6}
+  cs2.0-s1: {set: cs2.0, paired: false, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 1, set_opts: ["run.dt_safety=0.5", "ridging.cell_size_ratio=2.0"], fidelity: paper, delta_end: 1.6}
+  cs1.0-s2: {set: cs1.0, paired: false, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 2, set_opts: ["run.dt_safety=0.5", "ridging.cell_size_ratio=1.0"], fidelity: paper, delta_end: 1.6}
+  cs2.0-s2: {set: cs2.0, paired: false, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 2, set_opts: ["run.dt_safety=0.5", "ridging.cell_size_ratio=2.0"], fidelity: paper, delta_end: 1.6}
+  cs1.0-s3: {set: cs1.0, paired: false, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 3, set_opts: ["run.dt_safety=0.5", "ridging.cell_size_ratio=1.0"], fidelity: paper, delta_end: 1.6}
+  cs2.0-s3: {set: cs2.0, paired: false, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 3, set_opts: ["run.dt_safety=0.5", "ridging.cell_size_ratio=2.0"], fidelity: paper, delta_end: 1.6}
+  cs1.0-s4: {set: cs1.0, paired: false, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 4, set_opts: ["run.dt_safety=0.5", "ridging.cell_size_ratio=1.0"], fidelity: paper, delta_end: 1.6}
+  cs2.0-s4: {set: cs2.0, paired: false, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 4, set_opts: ["run.dt_safety=0.5", "ridging.cell_size_ratio=2.0"], fidelity: paper, delta_end: 1.6}
+  cs1.0-s5: {set: cs1.0, paired: false, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 5, set_opts: ["run.dt_safety=0.5", "ridging.cell_size_ratio=1.0"], fidelity: paper, delta_end: 1.6}
+  cs2.0-s5: {set: cs2.0, paired: false, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 5, set_opts: ["run.dt_safety=0.5", "ridging.cell_size_ratio=2.0"], fidelity: paper, delta_end: 1.6}
+  cs1.0-s6: {set: cs1.0, paired: false, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 6, set_opts: ["run.dt_safety=0.5", "ridging.cell_size_ratio=1.0"], fidelity: paper, delta_end: 1.6}
+  cs2.0-s6: {set: cs2.0, paired: false, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 6, set_opts: ["run.dt_safety=0.5", "ridging.cell_size_ratio=2.0"], fidelity: paper, delta_end: 1.6}
+  cs1.0-s7: {set: cs1.0, paired: false, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 7, set_opts: ["run.dt_safety=0.5", "ridging.cell_size_ratio=1.0"], fidelity: paper, delta_end: 1.6}
+  cs2.0-s7: {set: cs2.0, paired: false, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 7, set_opts: ["run.dt_safety=0.5", "ridging.cell_size_ratio=2.0"], fidelity: paper, delta_end: 1.6}
+  cs1.0-s8: {set: cs1.0, paired: false, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 8, set_opts: ["run.dt_safety=0.5", "ridging.cell_size_ratio=1.0"], fidelity: paper, delta_end: 1.6}
+  cs2.0-s8: {set: cs2.0, paired: false, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 8, set_opts: ["run.dt_safety=0.5", "ridging.cell_size_ratio=2.0"], fidelity: paper, delta_end: 1.6}
+  cs1.0-s9: {set: cs1.0, paired: false, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 9, set_opts: ["run.dt_safety=0.5", "ridging.cell_size_ratio=1.0"], fidelity: paper, delta_end: 1.6}
+  cs2.0-s9: {set: cs2.0, paired: false, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 9, set_opts: ["run.dt_safety=0.5", "ridging.cell_size_ratio=2.0"], fidelity: paper, delta_end: 1.6}
+  cs1.0-s10: {set: cs1.0, paired: false, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 10, set_opts: ["run.dt_safety=0.5", "ridging.cell_size_ratio=1.0"], fidelity: paper, delta_end: 1.6}
+  cs2.0-s10: {set: cs2.0, paired: false, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 10, set_opts: ["run.dt_safety=0.5", "ridging.cell_size_ratio=2.0"], fidelity: paper, delta_end: 1.6}
