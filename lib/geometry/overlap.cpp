@@ -41,6 +41,12 @@ namespace ridgedem::geometry {
 
 namespace {
 
+// Test hook: 1 makes the integration always scan the corners (verification/geometry/test_overlap_scan.cpp
+// compiles this file so and compares with the library bit for bit).
+#ifndef RIDGEDEM_OVERLAP_FORCE_SCAN
+#define RIDGEDEM_OVERLAP_FORCE_SCAN 0
+#endif
+
 constexpr double kOnPlaneUlps = 32.0;  // on-plane tolerance / (round-off × (size + |coordinates|))
 constexpr int kMaxPlanes = 2 * ConvexPolyhedron::kMaxFaces;
 
@@ -102,38 +108,51 @@ inline void link_cap(Polytope& P, int n, int b) {
 // cap by walking each face they open through the cut-off part to the next new vertex on the same face (the
 // in-place clip of Powell & Abel 2015, J. Comput. Phys. 297, §3.1: no cap sorting and no tolerance-dependent
 // chaining, the topology stays that of a simple polytope whatever the round-off). The kept–cut edges are
-// found from whichever side has fewer vertices; the cut-off vertices' slots are refilled from the end.
-RIDGEDEM_SCALAR_LOOPS ClipResult clip(Polytope& P, const double* s, double eps, int pl) {
+// found from whichever side has fewer vertices.
+// Numbering: the cut-off vertices' slots (holes, ascending) are refilled from the end of the list old vertices
+// + new vertices in creation order, so the last new vertex fills the first hole; holes left when the new
+// vertices run out take the last live old vertices. Since the number of new vertices is known before any is
+// written, each new vertex is written once, straight into its final slot with its final neighbours (no copy
+// and no re-pointing of its neighbours); only old vertices that fill holes are moved and re-pointed.
+// The distances are computed here, in the pass that classifies the vertices: s_i = n·x_i − d (the plane (n, d)
+// in the local frame); `non` returns the number of vertices on the plane (|s| <= eps).
+RIDGEDEM_SCALAR_LOOPS ClipResult clip(Polytope& P, const Vec3& n, double d, double eps, int pl, int& non) {
   const int nv0 = P.nv;
+  const double nx = n.x(), ny = n.y(), nz = n.z();
+  std::array<double, Polytope::kCap> s;
   std::array<std::uint8_t, Polytope::kCap> cut, list, keep;  // the cut-off and the kept vertices
   int npos = 0, nneg = 0, nkeep = 0;
   for (int i = 0; i < nv0; ++i) {  // branch-free: the classes are unpredictable
-    const int c = s[i] > eps;
+    const double si = s[i] = nx * P.x[i].x() + ny * P.x[i].y() + nz * P.x[i].z() - d;
+    const int c = si > eps;
     cut[i] = static_cast<std::uint8_t>(c);
     list[npos] = keep[nkeep] = static_cast<std::uint8_t>(i);
     npos += c;
     nkeep += 1 - c;
-    nneg += s[i] < -eps;
+    nneg += si < -eps;
   }
+  non = nv0 - npos - nneg;
   if (npos == 0) return ClipResult::kNoCut;
   if (nneg == 0) return ClipResult::kEmpty;  // nothing strictly inside: at most a touching face, V = 0
-  std::array<std::uint8_t, Polytope::kCap> far, far_slot;  // per new vertex: cut-off end and its slot there
-  // New vertex on the edge from kept i (slot j there) to cut-off k (slot jk there).
-  auto split = [&](int i, int j, int k, int jk) {
-    const int n = P.nv++;
-    start_new_vertex(P, n, edge_point(P.x[i], s[i], P.x[k], s[k]), i, j, P.face[i], pl);
-    P.nbr[k][jk] = static_cast<std::uint8_t>(n);
-    far[n] = static_cast<std::uint8_t>(k);
-    far_slot[n] = static_cast<std::uint8_t>(jk);
-  };
+  // The new vertices m = 0, 1, .. in creation order: kept end (ei, slot ej there) and position xn. The cut-off
+  // end's slot towards the edge is overwritten with nv0 + m, which marks the edge for the cap walk (the cut-off
+  // vertices' rows are discarded afterwards).
+  const int room = Polytope::kCap - nv0;
+  std::array<std::uint8_t, 3 * Polytope::kCap> ei, ej, ek, ejk;  // 3 per vertex of the side searched
+  std::array<Vec3, Polytope::kCap> xn;
+  // Found branch-free (whether an edge is kept–cut is unpredictable): every candidate edge is written, and the
+  // count advances only for a kept–cut one.
+  int nn = 0;
   if (npos <= nkeep) {
     for (int q = 0; q < npos; ++q) {
       const int k = list[q];
       for (int jk = 0; jk < 3; ++jk) {
-        const int i = P.nbr[k][jk];
-        if (i >= nv0 || cut[i]) continue;
-        if (P.nv >= Polytope::kCap) return ClipResult::kOverflow;
-        split(i, P.rev[k][jk], k, jk);
+        const int i = P.nbr[k][jk];  // < nv0: every neighbour is live at entry
+        ei[nn] = static_cast<std::uint8_t>(i);
+        ej[nn] = P.rev[k][jk];
+        ek[nn] = static_cast<std::uint8_t>(k);
+        ejk[nn] = static_cast<std::uint8_t>(jk);
+        nn += 1 - cut[i];
       }
     }
   } else {
@@ -141,20 +160,30 @@ RIDGEDEM_SCALAR_LOOPS ClipResult clip(Polytope& P, const double* s, double eps, 
       const int i = keep[q];
       for (int j = 0; j < 3; ++j) {
         const int k = P.nbr[i][j];
-        if (k >= nv0 || !cut[k]) continue;
-        if (P.nv >= Polytope::kCap) return ClipResult::kOverflow;
-        split(i, j, k, P.rev[i][j]);
+        ei[nn] = static_cast<std::uint8_t>(i);
+        ej[nn] = static_cast<std::uint8_t>(j);
+        ek[nn] = static_cast<std::uint8_t>(k);
+        ejk[nn] = P.rev[i][j];
+        nn += cut[k];
       }
     }
   }
-  // Cap edges: from new vertex n along face[n][2] (entered at the cut-off end) to the next new vertex b.
-  for (int n = nv0; n < P.nv; ++n) {
-    int cur = far[n], sl = far_slot[n], steps = 0;  // sl: the slot we arrived through at cur
+  if (nn > room) return ClipResult::kOverflow;
+  for (int m = 0; m < nn; ++m) {
+    const int i = ei[m], k = ek[m];
+    xn[m] = edge_point(P.x[i], s[i], P.x[k], s[k]);
+    P.nbr[k][ejk[m]] = static_cast<std::uint8_t>(nv0 + m);
+  }
+  // Cap edges: from new vertex m along the face it opens (entered at the cut-off end) to the next new vertex.
+  std::array<std::uint8_t, Polytope::kCap> next, prev;  // on the cap, as creation indices
+  for (int m = 0; m < nn; ++m) {
+    int cur = ek[m], sl = ejk[m], steps = 0;  // sl: the slot we arrived through at cur
     for (;;) {
       const int c = (sl + 2) % 3;
       const int nxt = P.nbr[cur][c];
       if (nxt >= nv0) {
-        link_cap(P, n, nxt);
+        next[m] = static_cast<std::uint8_t>(nxt - nv0);
+        prev[nxt - nv0] = static_cast<std::uint8_t>(m);
         break;
       }
       sl = P.rev[cur][c];
@@ -162,11 +191,27 @@ RIDGEDEM_SCALAR_LOOPS ClipResult clip(Polytope& P, const double* s, double eps, 
       if (++steps > nv0) return ClipResult::kOverflow;  // unreachable: a face loop that opens also closes
     }
   }
-  // Remove the cut-off vertices: each hole takes the last live vertex, whose neighbours are re-pointed.
-  int w = P.nv;
-  for (int q = 0; q < npos; ++q) {
+  // Final slots: the last nf new vertices fill the first nf holes (the last one the first hole), the others
+  // follow the old vertices.
+  const int nf = std::min(npos, nn);
+  std::array<std::uint8_t, Polytope::kCap> slot;
+  for (int m = 0; m < nn - nf; ++m) slot[m] = static_cast<std::uint8_t>(nv0 + m);
+  for (int m = nn - nf; m < nn; ++m) slot[m] = list[nn - 1 - m];
+  for (int m = 0; m < nn; ++m) {
+    const int v = slot[m], i = ei[m], j = ej[m];
+    P.x[v] = xn[m];
+    P.nbr[v] = {static_cast<std::uint8_t>(i), slot[prev[m]], slot[next[m]]};
+    P.rev[v] = {static_cast<std::uint8_t>(j), 2, 1};
+    P.face[v] = {P.face[i][(j + 2) % 3], static_cast<std::uint8_t>(pl), P.face[i][j]};
+    P.nbr[i][j] = static_cast<std::uint8_t>(v);
+    P.rev[i][j] = 0;
+  }
+  // Holes left (more vertices cut off than made): each takes the last live old vertex, whose neighbours are
+  // re-pointed.
+  int w = nv0 + nn - nf;
+  for (int q = nf; q < npos; ++q) {
     const int h = list[q];  // ascending
-    while (w > h && w - 1 < nv0 && cut[w - 1]) --w;
+    while (w > h && cut[w - 1]) --w;
     if (h >= w) break;
     const int L = --w;
     P.x[h] = P.x[L];
@@ -185,38 +230,44 @@ RIDGEDEM_SCALAR_LOOPS ClipResult clip(Polytope& P, const double* s, double eps, 
 RIDGEDEM_SCALAR_LOOPS ClipResult first_clip(const VertexGraph& gr, const Vec3* wa, const Vec3& o, const double* sv,
                                             double eps, int pl, Polytope& P) {
   const int ng = gr.n;
-  std::array<std::uint8_t, VertexGraph::kMax> cut, remap;
+  std::array<std::uint8_t, VertexGraph::kMax> cut, remap, keep;
   int nk = 0, nneg = 0;
   for (int i = 0; i < ng; ++i) {
     const double si = sv[gr.vertex[i]];
     const int c = si > eps;
     cut[i] = static_cast<std::uint8_t>(c);
+    keep[nk] = static_cast<std::uint8_t>(i);
     remap[i] = static_cast<std::uint8_t>(nk);
     nk += 1 - c;
     nneg += si < -eps;
   }
   if (nneg == 0) return ClipResult::kEmpty;
-  std::array<std::uint8_t, Polytope::kCap> far, far_slot;  // per new vertex: cut-off end (graph) and its slot
-  int nv = nk;
-  for (int i = 0; i < ng; ++i) {
-    if (cut[i]) continue;
-    const int ik = remap[i];
+  // The kept vertices, renumbered in order; their kept–cut edges are listed branch-free (every slot is written,
+  // the count advances for a cut-off neighbour) and get their new vertices afterwards, in the same order.
+  std::array<std::uint8_t, 3 * VertexGraph::kMax> pend;  // kept–cut edges as 4 ik + j
+  int np = 0;
+  for (int ik = 0; ik < nk; ++ik) {
+    const int i = keep[ik];
     P.x[ik] = wa[gr.vertex[i]] - o;
     P.face[ik] = gr.face[i];
     for (int j = 0; j < 3; ++j) {
       const int k = gr.nbr[i][j];
-      if (!cut[k]) {
-        P.nbr[ik][j] = remap[k];
-        P.rev[ik][j] = gr.rev[i][j];
-        continue;
-      }
-      if (nv >= Polytope::kCap) return ClipResult::kOverflow;
-      const int n = nv++;
-      const int vi = gr.vertex[i], vk = gr.vertex[k];
-      start_new_vertex(P, n, edge_point(wa[vi] - o, sv[vi], wa[vk] - o, sv[vk]), ik, j, gr.face[i], pl);
-      far[n] = static_cast<std::uint8_t>(k);
-      far_slot[n] = gr.rev[i][j];
+      P.nbr[ik][j] = remap[k];
+      P.rev[ik][j] = gr.rev[i][j];
+      pend[np] = static_cast<std::uint8_t>(4 * ik + j);
+      np += cut[k];
     }
+  }
+  if (nk + np > Polytope::kCap) return ClipResult::kOverflow;
+  std::array<std::uint8_t, Polytope::kCap> far, far_slot;  // per new vertex: cut-off end (graph) and its slot
+  const int nv = nk + np;
+  for (int n = nk; n < nv; ++n) {
+    const int ik = pend[n - nk] >> 2, j = pend[n - nk] & 3, i = keep[ik];
+    const int k = gr.nbr[i][j];
+    const int vi = gr.vertex[i], vk = gr.vertex[k];
+    start_new_vertex(P, n, edge_point(wa[vi] - o, sv[vi], wa[vk] - o, sv[vk]), ik, j, gr.face[i], pl);
+    far[n] = static_cast<std::uint8_t>(k);
+    far_slot[n] = gr.rev[i][j];
   }
   if (nv == nk) {  // nothing cut: the whole graph (the caller only calls this for a plane that cuts A)
     P.nv = nk;
@@ -472,111 +523,155 @@ inline bool clip_pair(const ConvexPolyhedron& a, const ConvexPolyhedron& b, Pair
       P.face[i] = gr.face[i];
     }
   }
-  std::array<double, Polytope::kCap> s;
-  Vec3 sc = Vec3::Zero();                                  // bounding sphere of P (set after the first cut)
-  double sr = std::numeric_limits<double>::infinity();
-  Vec3 scw = Vec3::Zero();
   // The frame's scalars as locals: the clip kernels are out of line and could otherwise force reloads.
   const double eps = F.eps;
   const int nfa = F.nfa, nva = F.nva;
   const Vec3 o = F.o;
-  for (int k = 0; k < plan.n; ++k) {
-    const int g = plan.plane[k];
-    const Vec3& n = F.nb[g];
-    int npos = 0, nneg = 0, non = 0;  // strictly outside, strictly inside, on the plane
-    if (k == 0) {
-      npos = nneg = 1;  // it cuts A (4a, 4b); first_clip() classifies
-    } else {
-      const double nx = n.x(), ny = n.y(), nz = n.z();
-      // A plane that keeps the whole bounding sphere of the (shrinking) polytope with margin keeps every vertex
-      // strictly inside. Tested in world coordinates (world offset, centre sc + o): the margin 2 eps dwarfs the
-      // round-off of either distance (~ε (size + |coordinates|)).
-      if (nx * scw.x() + ny * scw.y() + nz * scw.z() - b.offset(g) + sr < -2.0 * eps) continue;
-      const double d = F.db[g] = n.dot(b.vertex(b.face_vertex(g, 0)) - o);
-      for (int i = 0; i < P.nv; ++i) {
-        s[i] = nx * P.x[i].x() + ny * P.x[i].y() + nz * P.x[i].z() - d;
-        npos += s[i] > eps;
-        nneg += s[i] < -eps;
-      }
-      non = P.nv - npos - nneg;
-    }
-    if (npos == 0) {  // does not cut the polytope
-      if (plan.coherent && non >= 3) {  // coplanarity as in 4b, from this plane's distances of A's own vertices
-        int pa, na;
-        distance_row(F.ax.data(), F.ay.data(), F.az.data(), nva, n, F.db[g], eps, F.row[1].data(), pa, na);
-        if (pa == 0) mark_coplanar(a, n, F.row[1].data(), eps, F.both.data());
-      }
-      continue;
-    }
-    const ClipResult r = k == 0    ? first_clip(gr, &a.vertex(0), o, F.row[plan.first_row].data(), eps, nfa + g, P)
-                         : nneg == 0 ? ClipResult::kEmpty
-                                     : clip(P, s.data(), eps, nfa + g);
-    if (k == 0 && r == ClipResult::kCut) {  // the sphere about the vertex mean of the first cut
-      sc = Vec3::Zero();
-      for (int i = 0; i < P.nv; ++i) sc += P.x[i];
-      sc /= P.nv;
-      double r2 = 0.0;
-      for (int i = 0; i < P.nv; ++i) r2 = std::max(r2, (P.x[i] - sc).squaredNorm());
-      sr = std::sqrt(r2);
-      scw = sc + o;
-    }
-    if (r == ClipResult::kCut || r == ClipResult::kNoCut) continue;
-    // Empty (or, unreachable for valid input, over capacity): V = 0. Remember a separating face if any.
+  auto empty = [&] {  // V = 0 (or, unreachable for valid input, over capacity): remember a separating face if any
     if (hint) {
       hint->separating_face = static_cast<std::int16_t>(find_separating_face(a, b));
       hint->first_cut = -1;
     }
     return false;
+  };
+  if (plan.n == 0) return true;
+  // The first plane cuts A (4a, 4b).
+  const ClipResult r0 = first_clip(gr, &a.vertex(0), o, F.row[plan.first_row].data(), eps, nfa + plan.plane[0], P);
+  if (r0 != ClipResult::kCut && r0 != ClipResult::kNoCut) return empty();
+  // The other planes, less those that keep the bounding sphere of the first cut's polytope (about its vertex
+  // mean) with margin: they keep every vertex strictly inside, then and after any further cut. Tested in world
+  // coordinates (world offset, centre sc + o): the margin 2 eps dwarfs the round-off of either distance
+  // (~ε (size + |coordinates|)). The test is done for all of them first, and the survivors listed branch-free
+  // (which planes survive is unpredictable).
+  Vec3 scw = Vec3::Zero();
+  double sr = std::numeric_limits<double>::infinity();
+  if (r0 == ClipResult::kCut) {
+    Vec3 sc = Vec3::Zero();
+    for (int i = 0; i < P.nv; ++i) sc += P.x[i];
+    sc /= P.nv;
+    double r2 = 0.0;
+    for (int i = 0; i < P.nv; ++i) r2 = std::max(r2, (P.x[i] - sc).squaredNorm());
+    sr = std::sqrt(r2);
+    scw = sc + o;
+  }
+  std::array<std::uint8_t, ConvexPolyhedron::kMaxFaces> cand;
+  int nc = 0;
+  for (int k = 1; k < plan.n; ++k) {
+    const int g = plan.plane[k];
+    const Vec3& n = F.nb[g];
+    cand[nc] = static_cast<std::uint8_t>(g);
+    nc += !(n.x() * scw.x() + n.y() * scw.y() + n.z() * scw.z() - b.offset(g) + sr < -2.0 * eps);
+  }
+  for (int k = 0; k < nc; ++k) {
+    const int g = cand[k];
+    const Vec3& n = F.nb[g];
+    const double d = F.db[g] = n.dot(b.vertex(b.face_vertex(g, 0)) - o);
+    int non;  // vertices on the plane
+    const ClipResult r = clip(P, n, d, eps, nfa + g, non);
+    if (r == ClipResult::kCut) continue;
+    if (r != ClipResult::kNoCut) return empty();
+    if (plan.coherent && non >= 3) {  // no cut; coplanarity as in 4b, from this plane's distances of A's vertices
+      int pa, na;
+      distance_row(F.ax.data(), F.ay.data(), F.az.data(), nva, n, F.db[g], eps, F.row[1].data(), pa, na);
+      if (pa == 0) mark_coplanar(a, n, F.row[1].data(), eps, F.both.data());
+    }
   }
   return true;
 }
 
 // 6. Integrate over the faces of I (walked from the graph), pyramids from the vertex mean r0. False: no volume.
+// Each face is walked once, counter-clockwise from its first corner in the order (vertex, slot), and the faces
+// are summed in the order of those corners; the face sums are exactly those of a scan over the corners that
+// walks every face not yet seen. The faces' first corners are found without that scan (whose branches are
+// unpredictable): a face is the loop of the corners labelled with its plane, so the first corner of each label
+// starts a walk. That holds for every polytope the clipper makes, and it is checked: every walk must start at
+// its smallest corner, close, and the walks must cover all corners; otherwise the scan itself is run.
 inline bool integrate(Polytope& P, const PairFrame& F, Overlap& out) {
-  const int nfa = F.nfa;
+  const int nfa = F.nfa, nv = P.nv;
   Vec3 r0 = Vec3::Zero();
-  for (int i = 0; i < P.nv; ++i) r0 += P.x[i];
-  r0 /= P.nv;
-  for (int i = 0; i < P.nv; ++i) P.x[i] -= r0;
-  std::array<std::uint8_t, Polytope::kCap> seen;  // bit j: the face at corner j of vertex i is done
-  for (int i = 0; i < P.nv; ++i) seen[i] = 0;
-  double vol6 = 0.0;                                        // 6 V
-  Vec3 mom24 = Vec3::Zero();                                // 24 ∫ (x − r0) dV
-  Vec3 S2[3] = {Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};  // 2 Σ A_f n_f per kind (A, B, both)
-  Vec3 M6[3] = {Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};  // 6 Σ A_f (c_f − r0) × n_f per kind
-  for (int v0 = 0; v0 < P.nv; ++v0) {
-    for (int j0 = 0; j0 < 3; ++j0) {
-      if (seen[v0] & (1u << j0)) continue;
-      const int pl = P.face[v0][j0];
-      const Vec3& n = F.nrm(pl);
-      // Counter-clockwise from v0: leave towards nbr[j0], then at each vertex turn as VertexGraph says.
-      seen[v0] |= static_cast<std::uint8_t>(1u << j0);
-      const Vec3& p0 = P.x[v0];
-      int cur = P.nbr[v0][j0], sl = P.rev[v0][j0];
-      double a2 = 0.0;         // 2 A_f
-      Vec3 q6 = Vec3::Zero();  // 6 A_f (c_f − r0)
-      Vec3 e1 = P.x[cur] - p0;
-      for (int guard = 0; guard < P.nv; ++guard) {
-        const int c = (sl + 2) % 3;
-        seen[cur] |= static_cast<std::uint8_t>(1u << c);
-        const int nxt = P.nbr[cur][c];
-        if (nxt == v0) break;
-        const Vec3 e2 = P.x[nxt] - p0;
-        const double t = n.dot(e1.cross(e2));
-        a2 += t;
-        q6 += t * (e1 + e2);
-        e1 = e2;
-        sl = P.rev[cur][c];
-        cur = nxt;
-      }
-      q6 += (3.0 * a2) * p0;
-      const double h = n.dot(p0);
-      vol6 += a2 * h;
-      mom24 += h * q6;
-      const int kind = pl < nfa ? (F.both[pl] ? 2 : 0) : 1;
-      S2[kind] += a2 * n;
-      M6[kind] += q6.cross(n);
+  for (int i = 0; i < nv; ++i) r0 += P.x[i];
+  r0 /= nv;
+  for (int i = 0; i < nv; ++i) P.x[i] -= r0;
+  // Corners q = 4 v + c (leaving v through slot c). succ[q]: the next corner counter-clockwise on the same face
+  // (arriving at w = nbr[v][c] through slot r = rev[v][c], leave w through slot (r + 2) % 3), tabled first so
+  // that the face walks below follow one load per corner.
+  static constexpr std::uint8_t kTurn[3] = {2, 0, 1};  // (r + 2) % 3
+  std::array<std::uint16_t, 4 * Polytope::kCap> succ;
+  std::array<std::uint8_t, 4 * Polytope::kCap> seen;  // the corner has been walked
+  std::array<std::uint16_t, kMaxPlanes> first;        // per plane label: its first corner
+  for (int i = nv - 1; i >= 0; --i)
+    for (int j = 2; j >= 0; --j) {
+      succ[4 * i + j] = static_cast<std::uint16_t>(4 * P.nbr[i][j] + kTurn[P.rev[i][j]]);
+      seen[4 * i + j] = 0;
+      first[P.face[i][j]] = static_cast<std::uint16_t>(4 * i + j);
     }
+  std::array<std::uint16_t, kMaxPlanes + 1> starts;
+  int ns = 0;
+  for (int i = 0; i < nv; ++i)
+    for (int j = 0; j < 3; ++j) {
+      starts[ns] = static_cast<std::uint16_t>(4 * i + j);
+      ns += first[P.face[i][j]] == 4 * i + j;
+    }
+  double vol6;                 // 6 V
+  Vec3 mom24;                  // 24 ∫ (x − r0) dV
+  Vec3 S2[3], M6[3];           // 2 Σ A_f n_f and 6 Σ A_f (c_f − r0) × n_f per kind (A, B, both)
+  auto reset = [&] {
+    vol6 = 0.0;
+    mom24 = Vec3::Zero();
+    for (int k = 0; k < 3; ++k) S2[k] = M6[k] = Vec3::Zero();
+  };
+  // The face from corner q0, counter-clockwise: leave v0 towards nbr[j0], then at each vertex turn as
+  // VertexGraph says; its corners are marked seen. Returns the number of corners walked, or 0 if the walk did
+  // not close within nv steps, met a corner already seen or one smaller than q0.
+  auto face = [&](int q0) -> int {
+    const int v0 = q0 >> 2, pl = P.face[v0][q0 & 3];
+    const Vec3& n = F.nrm(pl);
+    int clash = seen[q0];
+    seen[q0] = 1;
+    const Vec3& p0 = P.x[v0];
+    int q = succ[q0];  // the corner at the vertex reached
+    double a2 = 0.0;         // 2 A_f
+    Vec3 q6 = Vec3::Zero();  // 6 A_f (c_f − r0)
+    Vec3 e1 = P.x[q >> 2] - p0;
+    int walked = 0;
+    for (int guard = 0; guard < nv; ++guard) {
+      clash |= seen[q] | (q < q0);
+      seen[q] = 1;
+      const int qn = succ[q];
+      if ((qn >> 2) == v0) {
+        walked = guard + 2;
+        break;
+      }
+      const Vec3 e2 = P.x[qn >> 2] - p0;
+      const double t = n.dot(e1.cross(e2));
+      a2 += t;
+      q6 += t * (e1 + e2);
+      e1 = e2;
+      q = qn;
+    }
+    q6 += (3.0 * a2) * p0;
+    const double h = n.dot(p0);
+    vol6 += a2 * h;
+    mom24 += h * q6;
+    const int kind = pl < nfa ? (F.both[pl] ? 2 : 0) : 1;
+    S2[kind] += a2 * n;
+    M6[kind] += q6.cross(n);
+    return clash ? 0 : walked;
+  };
+  reset();
+  int covered = 0;
+  bool valid = true;
+  for (int f = 0; f < ns; ++f) {
+    const int w = face(starts[f]);
+    valid = valid && w > 0;
+    covered += w;
+  }
+  if (RIDGEDEM_OVERLAP_FORCE_SCAN || !valid || covered != 3 * nv) {  // not one loop per label: scan the corners
+    reset();
+    for (int i = 0; i < nv; ++i)
+      for (int j = 0; j < 3; ++j) seen[4 * i + j] = 0;
+    for (int q0 = 0; q0 < 4 * nv; ++q0)
+      if ((q0 & 3) != 3 && !seen[q0]) face(q0);
   }
   const double V = vol6 / 6.0;
   if (!(V > 0.0) || !std::isfinite(V)) return false;
