@@ -120,18 +120,43 @@ RIDGEDEM_SCALAR_LOOPS ClipResult clip(Polytope& P, const Vec3& n, double d, doub
   const int nv0 = P.nv;
   const double nx = n.x(), ny = n.y(), nz = n.z();
   std::array<double, Polytope::kCap> s;
-  std::array<std::uint8_t, Polytope::kCap> cut, list, keep;  // the cut-off and the kept vertices
-  int npos = 0, nneg = 0, nkeep = 0;
-  for (int i = 0; i < nv0; ++i) {  // branch-free: the classes are unpredictable
+  std::array<std::uint8_t, Polytope::kCap> cut, list, keep;  // the cut-off and (when needed) the kept vertices
+  int npos = 0, nneg = 0, i0 = 0;
+#if defined(__SSE2__)
+  {  // two vertices per instruction, in the operation order of the scalar loop below (the same bits)
+    const __m128d vx = _mm_set1_pd(nx), vy = _mm_set1_pd(ny), vz = _mm_set1_pd(nz), vd = _mm_set1_pd(d);
+    const __m128d vpe = _mm_set1_pd(eps), vne = _mm_set1_pd(-eps);
+    static_assert(sizeof(Vec3) == 3 * sizeof(double), "P.x is a flat array of coordinates");
+    const double* xp = P.x[0].data();
+    for (; i0 + 2 <= nv0; i0 += 2) {
+      const double* p = xp + 3 * i0;
+      const __m128d a = _mm_loadu_pd(p), b = _mm_loadu_pd(p + 2), c = _mm_loadu_pd(p + 4);
+      const __m128d xs = _mm_shuffle_pd(a, b, 0b10), ys = _mm_shuffle_pd(a, c, 0b01), zs = _mm_shuffle_pd(b, c, 0b10);
+      const __m128d si = _mm_sub_pd(
+          _mm_add_pd(_mm_add_pd(_mm_mul_pd(vx, xs), _mm_mul_pd(vy, ys)), _mm_mul_pd(vz, zs)), vd);
+      _mm_storeu_pd(s.data() + i0, si);
+      const int cm = _mm_movemask_pd(_mm_cmpgt_pd(si, vpe)), nm = _mm_movemask_pd(_mm_cmplt_pd(si, vne));
+      const int c0 = cm & 1, c1 = cm >> 1;
+      cut[i0] = static_cast<std::uint8_t>(c0);
+      cut[i0 + 1] = static_cast<std::uint8_t>(c1);
+      list[npos] = static_cast<std::uint8_t>(i0);
+      npos += c0;
+      list[npos] = static_cast<std::uint8_t>(i0 + 1);
+      npos += c1;
+      nneg += (nm & 1) + (nm >> 1);
+    }
+  }
+#endif
+  for (int i = i0; i < nv0; ++i) {  // branch-free: the classes are unpredictable
     const double si = s[i] = nx * P.x[i].x() + ny * P.x[i].y() + nz * P.x[i].z() - d;
     const int c = si > eps;
     cut[i] = static_cast<std::uint8_t>(c);
-    list[npos] = keep[nkeep] = static_cast<std::uint8_t>(i);
+    list[npos] = static_cast<std::uint8_t>(i);
     npos += c;
-    nkeep += 1 - c;
     nneg += si < -eps;
   }
-  non = nv0 - npos - nneg;
+  const int nkeep = nv0 - npos;
+  non = nkeep - nneg;
   if (npos == 0) return ClipResult::kNoCut;
   if (nneg == 0) return ClipResult::kEmpty;  // nothing strictly inside: at most a touching face, V = 0
   // The new vertices m = 0, 1, .. in creation order: kept end (ei, slot ej there) and position xn. The cut-off
@@ -156,6 +181,10 @@ RIDGEDEM_SCALAR_LOOPS ClipResult clip(Polytope& P, const Vec3& n, double d, doub
       }
     }
   } else {
+    for (int i = 0, q = 0; i < nv0; ++i) {
+      keep[q] = static_cast<std::uint8_t>(i);
+      q += 1 - cut[i];
+    }
     for (int q = 0; q < nkeep; ++q) {
       const int i = keep[q];
       for (int j = 0; j < 3; ++j) {
@@ -175,21 +204,30 @@ RIDGEDEM_SCALAR_LOOPS ClipResult clip(Polytope& P, const Vec3& n, double d, doub
     P.nbr[k][ejk[m]] = static_cast<std::uint8_t>(nv0 + m);
   }
   // Cap edges: from new vertex m along the face it opens (entered at the cut-off end) to the next new vertex.
+  // The walk's first two steps are taken without a branch (the next new vertex is one or two steps on for most
+  // edges, which one is unpredictable); longer walks go on in the loop.
+  static constexpr std::uint8_t kLeave[3] = {2, 0, 1};  // (slot arrived through + 2) % 3
   std::array<std::uint8_t, Polytope::kCap> next, prev;  // on the cap, as creation indices
   for (int m = 0; m < nn; ++m) {
-    int cur = ek[m], sl = ejk[m], steps = 0;  // sl: the slot we arrived through at cur
-    for (;;) {
-      const int c = (sl + 2) % 3;
-      const int nxt = P.nbr[cur][c];
-      if (nxt >= nv0) {
-        next[m] = static_cast<std::uint8_t>(nxt - nv0);
-        prev[nxt - nv0] = static_cast<std::uint8_t>(m);
-        break;
-      }
+    int cur = ek[m], sl = ejk[m];  // sl: the slot we arrived through at cur
+    int c = kLeave[sl];
+    int nxt = P.nbr[cur][c];
+    const bool done = nxt >= nv0;
+    const int sl1 = P.rev[cur][c];
+    cur = done ? cur : nxt;  // when done, the second step repeats the first
+    sl = done ? sl : sl1;
+    c = kLeave[sl];
+    nxt = P.nbr[cur][c];
+    int steps = 1;
+    while (nxt < nv0) {
       sl = P.rev[cur][c];
       cur = nxt;
       if (++steps > nv0) return ClipResult::kOverflow;  // unreachable: a face loop that opens also closes
+      c = kLeave[sl];
+      nxt = P.nbr[cur][c];
     }
+    next[m] = static_cast<std::uint8_t>(nxt - nv0);
+    prev[nxt - nv0] = static_cast<std::uint8_t>(m);
   }
   // Final slots: the last nf new vertices fill the first nf holes (the last one the first hole), the others
   // follow the old vertices.
