@@ -47,6 +47,11 @@ namespace {
 #define RIDGEDEM_OVERLAP_FORCE_SCAN 0
 #endif
 
+// Turning at a vertex of the graph (VertexGraph conventions): arrived through slot t, a face walk leaves
+// counter-clockwise through kLeave[t] = (t + 2) % 3; walking the face the other way, through kBack[t] = (t + 1) % 3.
+constexpr std::uint8_t kLeave[3] = {2, 0, 1};
+constexpr std::uint8_t kBack[3] = {1, 2, 0};
+
 constexpr double kOnPlaneUlps = 32.0;  // on-plane tolerance / (round-off × (size + |coordinates|))
 constexpr int kMaxPlanes = 2 * ConvexPolyhedron::kMaxFaces;
 
@@ -206,7 +211,6 @@ RIDGEDEM_SCALAR_LOOPS ClipResult clip(Polytope& P, const Vec3& n, double d, doub
   // Cap edges: from new vertex m along the face it opens (entered at the cut-off end) to the next new vertex.
   // The walk's first two steps are taken without a branch (the next new vertex is one or two steps on for most
   // edges, which one is unpredictable); longer walks go on in the loop.
-  static constexpr std::uint8_t kLeave[3] = {2, 0, 1};  // (slot arrived through + 2) % 3
   std::array<std::uint8_t, Polytope::kCap> next, prev;  // on the cap, as creation indices
   for (int m = 0; m < nn; ++m) {
     int cur = ek[m], sl = ejk[m];  // sl: the slot we arrived through at cur
@@ -316,34 +320,46 @@ RIDGEDEM_SCALAR_LOOPS ClipResult first_clip(const VertexGraph& gr, const Vec3* w
   // graph (an edge back to a kept vertex i' through slot r there ends at the new vertex P.nbr[remap[i']][r]),
   // or backwards through the kept part in P (arriving at v from nbr[t], the previous vertex is nbr[(t+1) % 3]).
   if (nk < ng - nk) {
-    for (int n = nk; n < nv; ++n) {
-      int cur = P.nbr[n][0], t = P.rev[n][0], steps = 0;
-      for (;;) {
-        const int c = (t + 1) % 3;
-        const int nxt = P.nbr[cur][c];
-        if (nxt >= nk) {
-          link_cap(P, n, nxt);
-          break;
-        }
+    for (int n = nk; n < nv; ++n) {  // the first two steps branch-free, as in clip()
+      int cur = P.nbr[n][0], t = P.rev[n][0];
+      int c = kBack[t];
+      int nxt = P.nbr[cur][c];
+      const bool done = nxt >= nk;
+      const int t1 = P.rev[cur][c];
+      cur = done ? cur : nxt;  // when done, the second step repeats the first
+      t = done ? t : t1;
+      c = kBack[t];
+      nxt = P.nbr[cur][c];
+      int steps = 1;
+      while (nxt < nk) {
         t = P.rev[cur][c];
         cur = nxt;
         if (++steps > ng) return ClipResult::kOverflow;  // unreachable: a face loop that opens also closes
+        c = kBack[t];
+        nxt = P.nbr[cur][c];
       }
+      link_cap(P, n, nxt);
     }
   } else {
     for (int n = nk; n < nv; ++n) {
-      int cur = far[n], sl = far_slot[n], steps = 0;
-      for (;;) {
-        const int c = (sl + 2) % 3;
-        const int nxt = gr.nbr[cur][c];
-        if (!cut[nxt]) {
-          link_cap(P, n, P.nbr[remap[nxt]][gr.rev[cur][c]]);
-          break;
-        }
+      int cur = far[n], sl = far_slot[n];
+      int c = kLeave[sl];
+      int nxt = gr.nbr[cur][c];
+      const bool done = !cut[nxt];
+      const int sl1 = gr.rev[cur][c];
+      cur = done ? cur : nxt;
+      sl = done ? sl : sl1;
+      c = kLeave[sl];
+      nxt = gr.nbr[cur][c];
+      int steps = 1;
+      while (cut[nxt]) {
         sl = gr.rev[cur][c];
         cur = nxt;
         if (++steps > ng) return ClipResult::kOverflow;  // unreachable: a face loop that opens also closes
+        c = kLeave[sl];
+        nxt = gr.nbr[cur][c];
       }
+      link_cap(P, n, P.nbr[remap[nxt]][gr.rev[cur][c]]);
     }
   }
   P.nv = nv;
@@ -633,22 +649,21 @@ inline bool integrate(Polytope& P, const PairFrame& F, Overlap& out) {
   // Corners q = 4 v + c (leaving v through slot c). succ[q]: the next corner counter-clockwise on the same face
   // (arriving at w = nbr[v][c] through slot r = rev[v][c], leave w through slot (r + 2) % 3), tabled first so
   // that the face walks below follow one load per corner.
-  static constexpr std::uint8_t kTurn[3] = {2, 0, 1};  // (r + 2) % 3
   std::array<std::uint16_t, 4 * Polytope::kCap> succ;
   std::array<std::uint8_t, 4 * Polytope::kCap> seen;  // the corner has been walked
-  std::array<std::uint16_t, kMaxPlanes> first;        // per plane label: its first corner
-  for (int i = nv - 1; i >= 0; --i)
-    for (int j = 2; j >= 0; --j) {
-      succ[4 * i + j] = static_cast<std::uint16_t>(4 * P.nbr[i][j] + kTurn[P.rev[i][j]]);
-      seen[4 * i + j] = 0;
-      first[P.face[i][j]] = static_cast<std::uint16_t>(4 * i + j);
-    }
-  std::array<std::uint16_t, kMaxPlanes + 1> starts;
+  std::array<std::uint16_t, kMaxPlanes + 1> starts;   // the first corner of each plane label, ascending
+  static_assert(kMaxPlanes <= 64, "plane labels as bits of one word");
+  std::uint64_t labels = 0;  // the labels met so far
   int ns = 0;
   for (int i = 0; i < nv; ++i)
     for (int j = 0; j < 3; ++j) {
-      starts[ns] = static_cast<std::uint16_t>(4 * i + j);
-      ns += first[P.face[i][j]] == 4 * i + j;
+      const int q = 4 * i + j;
+      succ[q] = static_cast<std::uint16_t>(4 * P.nbr[i][j] + kLeave[P.rev[i][j]]);
+      seen[q] = 0;
+      const std::uint64_t bit = std::uint64_t{1} << P.face[i][j];
+      starts[ns] = static_cast<std::uint16_t>(q);
+      ns += (labels & bit) == 0;
+      labels |= bit;
     }
   double vol6;                 // 6 V
   Vec3 mom24;                  // 24 ∫ (x − r0) dV
@@ -661,7 +676,7 @@ inline bool integrate(Polytope& P, const PairFrame& F, Overlap& out) {
   // The face from corner q0, counter-clockwise: leave v0 towards nbr[j0], then at each vertex turn as
   // VertexGraph says; its corners are marked seen. Returns the number of corners walked, or 0 if the walk did
   // not close within nv steps, met a corner already seen or one smaller than q0.
-  auto face = [&](int q0) -> int {
+  auto face = [&](int q0) __attribute__((always_inline)) -> int {
     const int v0 = q0 >> 2, pl = P.face[v0][q0 & 3];
     const Vec3& n = F.nrm(pl);
     int clash = seen[q0];
