@@ -610,16 +610,19 @@ inline bool clip_pair(const ConvexPolyhedron& a, const ConvexPolyhedron& b, Pair
   }
   std::array<std::uint8_t, ConvexPolyhedron::kMaxFaces> cand;
   int nc = 0;
+  // The frame offsets (B's planes re-anchored at one of their vertices) are computed here for every plane: their
+  // loads (B's face loops and vertices, often not in cache) then overlap instead of stalling each clip.
   for (int k = 1; k < plan.n; ++k) {
     const int g = plan.plane[k];
     const Vec3& n = F.nb[g];
+    F.db[g] = n.dot(b.vertex(b.face_vertex(g, 0)) - o);
     cand[nc] = static_cast<std::uint8_t>(g);
     nc += !(n.x() * scw.x() + n.y() * scw.y() + n.z() * scw.z() - b.offset(g) + sr < -2.0 * eps);
   }
   for (int k = 0; k < nc; ++k) {
     const int g = cand[k];
     const Vec3& n = F.nb[g];
-    const double d = F.db[g] = n.dot(b.vertex(b.face_vertex(g, 0)) - o);
+    const double d = F.db[g];
     int non;  // vertices on the plane
     const ClipResult r = clip(P, n, d, eps, nfa + g, non);
     if (r == ClipResult::kCut) continue;
