@@ -18,13 +18,14 @@ const std::vector<FidelityPreset>& fidelity_presets() {
             "Struct. 269, 106828) that P uses"},
        }},
       {"fast", true,
-       "the knee of the accuracy-vs-speed chart (validation/accuracy-speed/; provisional until the chart has "
-       "enough pairs to pick it): its values replace the case's even where the case file gives them",
+       "the knee of the accuracy-vs-speed chart (validation/accuracy-speed/, 30 paired seeds a knob on cases/mini): "
+       "its values replace the case's even where the case file gives them",
        {
            {"run.dt", std::string("auto"),
             "dt_safety x the spectral stable-step estimate instead of the paper's fixed step: 8.8x fewer steps for "
-            "lab/S1, 1.2x for lab/S4 (cases/README.md \"Time steps\"); on cases/mini the 3 paired seeds so far "
-            "neither show nor exclude a bias of F_mean, F_std, D* (validation/accuracy-speed/README.md)"},
+            "lab/S1, 1.2x for lab/S4 (cases/README.md \"Time steps\"); on cases/mini, 30 paired seeds against half "
+            "this step: F_mean -0.3 % [-1.5, +0.9], D* +4.6 % [-1.8, +10.9], broken beams -2.8 % [-5.4, -0.2] "
+            "(validation/accuracy-speed/README.md)"},
            // An entry is one line {key, value, reason}; the key must be a plain-section key of case_schema.cpp
            // (test_fidelity checks every entry against the schema).
            {"ridging.far_field", std::string("kinematic"),
@@ -33,10 +34,10 @@ const std::vector<FidelityPreset>& fidelity_presets() {
             "(validation/speed/README.md); 5 paired seeds on an 8 m floe resolve no bias (F_mean +1.2 % [-4, +7 %], "
             "validation/accuracy-speed/far-field/)"},
            {"contact.torque", std::string("exact"),
-            "today's library default, kept until the chart decides (issue 14): the elastic torque is -dW/dtheta, "
-            "so contacts conserve energy in rotation too (contact rung test_energy); the centroid lever is not "
-            "cheaper per contact (the overlap's moments are computed either way, contact/pair_force.cpp) and the "
-            "chart has not compared the two yet"},
+            "the library default: the elastic torque is -dW/dtheta, so contacts conserve energy in rotation too "
+            "(contact rung test_energy); the centroid lever is not cheaper per contact (the overlap's moments are "
+            "computed either way, contact/pair_force.cpp), and 30 paired seeds on cases/mini show no difference "
+            "from it (F_mean -0.4 % [-2.0, +1.1], D* -3.6 % [-8.8, +1.6]: validation/accuracy-speed/README.md)"},
        }},
   };
   return presets;
