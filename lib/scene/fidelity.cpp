@@ -31,8 +31,8 @@ const std::vector<FidelityPreset>& fidelity_presets() {
            {"ridging.far_field", std::string("kinematic"),
             "the intact floe more than 5 flexural lengths behind the ridge moves with the pusher until the ridge "
             "comes close (lib/MODEL.md 7.5): half the cost of a step on lab/S1's first window "
-            "(validation/speed/README.md); 5 paired seeds on an 8 m floe resolve no bias (F_mean +1.2 % [-4, +7 %], "
-            "validation/accuracy-speed/far-field/)"},
+            "(validation/speed/README.md); 30 paired seeds on an 8 m floe resolve no bias (F_mean +0.3 % [-1.5, "
+            "+2.0], D* +2.1 % [-2.3, +6.6]: validation/accuracy-speed/far-field/)"},
            {"contact.torque", std::string("exact"),
             "the library default: the elastic torque is -dW/dtheta, so contacts conserve energy in rotation too "
             "(contact rung test_energy); the centroid lever is not cheaper per contact (the overlap's moments are "
