@@ -66,8 +66,8 @@ void ContactModel::accumulate(const ForceContext& ctx, ParticleState& s) {
   // candidate pair: the far-field cells in none of them are never placed.
   for (const ContactRecord& rec : recs) {
     const std::size_t i = static_cast<std::size_t>(key_first(rec.key)), j = static_cast<std::size_t>(key_second(rec.key));
-    if (!shapes_.prescribed.current(s, i)) shapes_.make_current(s, i);
-    if (!shapes_.prescribed.current(s, j)) shapes_.make_current(s, j);
+    shapes_.make_current(s, i);  // nothing for a free body or a current shape
+    shapes_.make_current(s, j);
   }
   active_.resize(recs.size());
   // The bodies' travel bounds; restarted from zero (first step, body count or shape changed): old certificates

@@ -32,11 +32,12 @@ class PrescribedPoses {
     q_.assign(n, Quat::Identity());
     extent_.assign(n, Aabb{});
     std::size_t total = 0;
-    for (std::size_t i = 0; i < n && enabled_; ++i) {
-      if (s.is_free(i)) continue;
-      offset_[i] = static_cast<std::int64_t>(total);
-      total += static_cast<std::size_t>(body[s.shape[i]].num_rotated());
-    }
+    if (enabled_)
+      for (std::size_t i = 0; i < n; ++i) {
+        if (s.is_free(i)) continue;
+        offset_[i] = static_cast<std::int64_t>(total);
+        total += static_cast<std::size_t>(body[s.shape[i]].num_rotated());
+      }
     rot_.assign(total, Vec3::Zero());
   }
   bool fits(const ParticleState& s) const { return offset_.size() == s.size(); }
