@@ -50,7 +50,8 @@ BeamSet::BeamSet(std::vector<Beam> beams, const ParticleState& state, const Beam
       criterion_(criterion_registry().create(options.criterion, options.criterion_params)),
       softening_(softening_registry().create(options.softening, options.softening_params)),
       n_particles_(state.size()),
-      freeze_(options.freeze_prescribed) {
+      freeze_(options.freeze_prescribed),
+      midpoint_(options.midpoint_damping) {
   for (auto& bm : beams_) {
     if (bm.i < 0 || bm.j < 0 || static_cast<std::size_t>(std::max(bm.i, bm.j)) >= n_particles_)
       throw GeometryError("beam set: beam references a particle outside the state");
@@ -81,6 +82,11 @@ BeamSet::BeamSet(std::vector<Beam> beams, const ParticleState& state, const Beam
   frozen_.assign(n, 0);
   ends_.resize(n);
   for (std::size_t b = 0; b < n; ++b) ends_[b] = {beams_[b].i, beams_[b].j};
+  if (midpoint_) {
+    dslot_.resize(n);
+    dlive_.assign(n, 0);
+    dloads_.assign(n, EndLoads{});
+  }
   inv_strength_.resize(n);
   for (std::size_t b = 0; b < n; ++b) inv_strength_[b] = Vec2(1.0 / beams_[b].sigma_f, 1.0 / beams_[b].tau_f);
   events_.reserve(64);
@@ -166,6 +172,17 @@ void BeamSet::accumulate(const ForceContext& ctx, ParticleState& s) {
       const NaturalForces fk = scaled_sum(fd, NaturalForces{}, keep);
       damp_[b] += 0.5 * ctx.dt * (dot(fk, r) + dot(fd_prev_[b], r));
       fd_prev_[b] = fk;
+      if (midpoint_) {
+        DampingSlot& d = dslot_[b];
+        d.e1 = k.E.col(0);
+        d.e2 = k.E.col(1);
+        d.e3 = k.E.col(2);
+        d.il = k.il;
+        const double c[6] = {bm.beta[0] * bm.k_ax, bm.beta[1] * bm.k_t,  bm.beta[2] * bm.k2_d,
+                             bm.beta[2] * bm.k2_o, bm.beta[3] * bm.k3_d, bm.beta[3] * bm.k3_o};
+        for (int g = 0; g < 6; ++g) d.c[g] = keep * c[g];
+        dlive_[b] = 1;
+      }
     } else {
       fd_prev_[b] = NaturalForces{};
     }
@@ -233,6 +250,18 @@ void BeamSet::accumulate(const ForceContext& ctx, ParticleState& s) {
         if (f[t] == 2) continue;
         damp_[b0 + t] += work[t];
         fd_prev_[b0 + t] = natural_forces(fk, t);
+        if (midpoint_) {
+          const Beam& bm = beams_[b0 + t];
+          DampingSlot& d = dslot_[b0 + t];
+          d.e1 = vec3(k.e1, t);
+          d.e2 = vec3(k.e2, t);
+          d.e3 = vec3(k.e3, t);
+          d.il = k.il[t];
+          const double c[6] = {bm.beta[0] * bm.k_ax, bm.beta[1] * bm.k_t,  bm.beta[2] * bm.k2_d,
+                               bm.beta[2] * bm.k2_o, bm.beta[3] * bm.k3_d, bm.beta[3] * bm.k3_o};
+          for (int g = 0; g < 6; ++g) d.c[g] = keep[t] * c[g];
+          dlive_[b0 + t] = 1;
+        }
       }
     } else {
       for (int t = 0; t < 2; ++t)
@@ -262,6 +291,10 @@ void BeamSet::accumulate(const ForceContext& ctx, ParticleState& s) {
     const std::int64_t b0 = 2 * m, b1 = std::min(b0 + 1, n - 1);
     flag_[b0] = 0;
     flag_[b1] = 0;
+    if (midpoint_) {
+      dlive_[b0] = 0;  // set again by one() / two() where the beam's damping is evaluated
+      dlive_[b1] = 0;
+    }
     // A beam is evaluated unless broken or frozen. Frozen: both ends prescribed, translating together, so the
     // deformation does not change, the beam's forces are internal to a prescribed body (reactions no free particle
     // feels) and are not evaluated; its stored energy stays what it was (file comment of beam_set.hpp).
@@ -340,6 +373,63 @@ void BeamSet::accumulate(const ForceContext& ctx, ParticleState& s) {
   }
 }
 
+void BeamSet::add_damping_product(const ForceContext& ctx, const std::vector<Vec3>& du, const std::vector<Vec3>& dw,
+                                  std::vector<Vec3>& f, std::vector<Vec3>& m) {
+  if (!midpoint_) return;
+  const std::int64_t n = static_cast<std::int64_t>(beams_.size());
+  // The damping loads of one beam for the velocity field (du, dw): the rates of lanes::rates, the forces of
+  // lanes::damping scaled by (1 - D), the loads of lanes::end_loads, in the triad of the last evaluation.
+  auto product = [&](std::int64_t b) {
+    const DampingSlot& d = dslot_[b];
+    const auto& e = ends_[b];
+    const Vec3 dv = du[e[1]] - du[e[0]];
+    const Vec3 w1 = dw[e[0]], w2 = dw[e[1]];
+    const double c2 = -d.e3.dot(dv) * d.il, c3 = d.e2.dot(dv) * d.il;
+    const double rN = d.e1.dot(dv), rT = d.e1.dot(w2 - w1);
+    const double r21 = d.e2.dot(w1) - c2, r22 = d.e2.dot(w2) - c2;
+    const double r31 = d.e3.dot(w1) - c3, r32 = d.e3.dot(w2) - c3;
+    const double N = d.c[0] * rN, T = d.c[1] * rT;
+    const double M21 = d.c[2] * r21 + d.c[3] * r22, M22 = d.c[3] * r21 + d.c[2] * r22;
+    const double M31 = d.c[4] * r31 + d.c[5] * r32, M32 = d.c[5] * r31 + d.c[4] * r32;
+    const double a = (M31 + M32) * d.il, bb = (M21 + M22) * d.il;
+    EndLoads& L = dloads_[b];
+    L.f1 = N * d.e1 - a * d.e2 + bb * d.e3;
+    L.f2 = -L.f1;
+    L.m1 = T * d.e1 - M21 * d.e2 - M31 * d.e3;
+    L.m2 = -T * d.e1 - M22 * d.e2 - M32 * d.e3;
+  };
+  const std::int64_t npairs = (n + 1) / 2;
+  const std::size_t pairs_min = static_cast<std::size_t>(kParallelMin + 1) / 2;
+  // The thread blocks of the last accumulate() (not re-balanced here: scheduling only).
+  const ThreadBlocks* blocks = pair_blocks_.threads() == omp_get_max_threads() ? &pair_blocks_ : nullptr;
+  for_each_owned(blocks, static_cast<std::size_t>(npairs), pairs_min, [&](std::size_t mm) {
+    const std::int64_t b0 = 2 * static_cast<std::int64_t>(mm), b1 = std::min(b0 + 1, n - 1);
+    if (dlive_[b0]) product(b0);
+    if (b1 != b0 && dlive_[b1]) product(b1);
+  });
+  const std::int64_t np = static_cast<std::int64_t>(n_particles_);
+  for_each_owned(ctx.owners, static_cast<std::size_t>(np), static_cast<std::size_t>(kParallelMin), [&](std::size_t p) {
+    Vec3 fs = Vec3::Zero(), ms = Vec3::Zero();
+    bool any = false;
+    for (std::int32_t e = inc_off_[p]; e < inc_off_[p + 1]; ++e) {
+      const std::int32_t code = inc_[e];
+      if (!dlive_[code >> 1]) continue;
+      const EndLoads& L = dloads_[code >> 1];
+      any = true;
+      if (code & 1) {
+        fs += L.f2;
+        ms += L.m2;
+      } else {
+        fs += L.f1;
+        ms += L.m1;
+      }
+    }
+    if (!any) return;
+    f[p] += fs;
+    m[p] += ms;
+  });
+}
+
 double BeamSet::elastic_energy() const {
   double e = 0.0;
   for (double v : stored_) e += v;
@@ -378,7 +468,9 @@ StabilityHint BeamSet::stability(const ParticleState& s) const {
   //     at the bounding ω (the largest β at the particle times ω/2 instead gave 4× too small a step against the
   //     measured limit). Not rigorous for the damped limit (c and ω may belong to different modes): the floe
   //     rung checks it against the measured limit.
+  // With mid-step damping (BeamSetOptions::midpoint_damping) the damping does not shorten the step: ζ = 0.
   static const char* group[4] = {"axial", "torsion", "bending about e2", "bending about e3"};
+  const bool lagged_damping = damping_on_ && !midpoint_;
   StabilityHint best;
   double best_dt = std::numeric_limits<double>::infinity();
   std::vector<double> lam_sum(s.size(), 0.0), beta_max(s.size(), 0.0);
@@ -387,7 +479,7 @@ StabilityHint BeamSet::stability(const ParticleState& s) const {
     if (bm.state == BondState::broken) continue;
     const auto modes = beam_modes(bm, s);
     for (int g = 0; g < 4; ++g) {
-      const double zeta = damping_on_ ? modes[g].zeta : 0.0;
+      const double zeta = lagged_damping ? modes[g].zeta : 0.0;
       const double dt = damped_step_limit(modes[g].omega, zeta);
       if (dt < best_dt) {
         best_dt = dt;
@@ -413,7 +505,7 @@ StabilityHint BeamSet::stability(const ParticleState& s) const {
     const double lam = Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 12, 12>>(A, Eigen::EigenvaluesOnly)
                            .eigenvalues()
                            .maxCoeff();
-    const double beta = damping_on_ ? bm.beta[0] : 0.0;  // axial group: the fastest lattice modes are axial
+    const double beta = lagged_damping ? bm.beta[0] : 0.0;  // axial group: the fastest lattice modes are axial
     for (int p : id) {
       lam_sum[p] += std::max(lam, 0.0);
       beta_max[p] += beta * std::max(lam, 0.0);  // Σ β_b λ_b: the same bound for the damping matrix Σ β_b K_b
@@ -451,7 +543,8 @@ void BeamSet::add_linearisation(const ParticleState& s, Linearisation& out) cons
     const double keep = 1.0 - bm.D;
     const Eigen::Matrix<double, 12, 12> Kl = keep * local_stiffness(bm);
     Eigen::Matrix<double, 12, 12> Cl = Eigen::Matrix<double, 12, 12>::Zero();
-    if (damping_on_)
+    // Mid-step damping (BeamSetOptions::midpoint_damping) does not limit the explicit step: its C is left out.
+    if (damping_on_ && !midpoint_)
       for (int a = 0; a < 12; ++a) Cl.row(a) = bm.beta[group[a]] * Kl.row(a);
     Eigen::Matrix<double, 12, 12> T = Eigen::Matrix<double, 12, 12>::Zero();  // local -> world
     for (int d = 0; d < 4; ++d) T.block<3, 3>(3 * d, 3 * d) = kin.E;

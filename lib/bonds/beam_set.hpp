@@ -34,6 +34,10 @@ struct BeamSetOptions {
   /// scenes that move prescribed particles by their velocities alone (the ridging scene); a driver that moves
   /// prescribed particles by hand (quasi-static tests, dynamic relaxation) must leave it off.
   bool freeze_prescribed = false;
+  /// Mid-step damping (run.damping_velocity = "midpoint", lib/MODEL.md §6.5): the integrator evaluates the damping
+  /// forces at the mid-step velocities through add_damping_product(); the stable-step hints and the linearisation
+  /// then leave the beams' damping out (it no longer shortens the explicit step).
+  bool midpoint_damping = false;
 };
 
 enum class BondEventKind : std::uint8_t { softening_onset = 0, broken = 1 };
@@ -79,6 +83,9 @@ class BeamSet final : public ForceTerm {
   std::vector<std::uint8_t> save_history() const override;
   void restore_history(const std::vector<std::uint8_t>& blob) override;
   void restored(const ParticleState& state) override;
+  bool midpoint_damping() const override { return midpoint_ && damping_on_; }
+  void add_damping_product(const ForceContext& ctx, const std::vector<Vec3>& du, const std::vector<Vec3>& dw,
+                           std::vector<Vec3>& f, std::vector<Vec3>& m) override;
 
   std::size_t size() const { return beams_.size(); }
   const std::vector<Beam>& beams() const { return beams_; }
@@ -111,6 +118,18 @@ class BeamSet final : public ForceTerm {
   bool damping_on_ = true;
   std::size_t n_particles_ = 0;
   bool freeze_ = false;  ///< BeamSetOptions::freeze_prescribed
+  bool midpoint_ = false;  ///< BeamSetOptions::midpoint_damping
+  /// The damping of the beams as a linear map of velocities, kept by accumulate() for add_damping_product(): the
+  /// element triad and 1/l of the last evaluation and (1 - D) beta_g K_g per natural quantity (N, T, then the 2x2
+  /// bending blocks as diagonal, off-diagonal: about e2, about e3).
+  struct DampingSlot {
+    Vec3 e1, e2, e3;
+    double il = 0.0;
+    double c[6] = {0, 0, 0, 0, 0, 0};
+  };
+  std::vector<DampingSlot> dslot_;
+  std::vector<std::uint8_t> dlive_;  ///< 1: dslot_ holds the beam's damping of the last evaluation
+  std::vector<EndLoads> dloads_;     ///< per-beam loads of the last add_damping_product()
   std::vector<std::int32_t> inc_off_, inc_;
   // Per-beam slots written by the parallel loop.
   std::vector<EndLoads> loads_;

@@ -78,6 +78,18 @@ class ForceTerm {
   /// accumulate: a term that caches per-motion decisions (the broad phase leaves out pairs of two prescribed
   /// bodies) refreshes them here.
   virtual void motion_changed(const ParticleState& state) {}
+
+  /// Mid-step damping (run.damping_velocity = "midpoint", lib/MODEL.md §6.5): true if this term's last accumulate()
+  /// holds velocity-linear (damping) forces f_d = −C(x^n) v that the integrator should evaluate at the mid-step
+  /// velocity v^{n−½} + ½ Δv instead of the lagged v^{n−½}. The term's accumulate() still uses the lagged velocity;
+  /// the integrator adds ½ times add_damping_product(Δv) to the forces, with Δv solved for (Simulation::step).
+  virtual bool midpoint_damping() const { return false; }
+  /// Adds −C(x^n) (du, dw) to (f, m), per particle: the term's damping loads for the velocity field (du, dw), with
+  /// the frames and coefficients of its last accumulate() (linear in (du, dw); the caller passes zero for
+  /// prescribed particles). Deterministic for any thread split, like accumulate(). Only called when
+  /// midpoint_damping() is true.
+  virtual void add_damping_product(const ForceContext& ctx, const std::vector<Vec3>& du, const std::vector<Vec3>& dw,
+                                   std::vector<Vec3>& f, std::vector<Vec3>& m) {}
 };
 
 }  // namespace ridgedem

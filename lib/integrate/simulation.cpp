@@ -255,6 +255,8 @@ void Simulation::init(const SimulationParams& params, const SimulationCheckpoint
     if (!(water.drag_coefficient >= 0.0))
       throw InputError("water.drag_coefficient", num(water.drag_coefficient), "must be non-negative");
   }
+  if (params.damping_iterations < 1)
+    throw InputError("run.damping_iterations", std::to_string(params.damping_iterations), "must be >= 1");
   if (params.rotation_iterations < 1)
     throw InputError("run.rotation_iterations", std::to_string(params.rotation_iterations), "must be >= 1");
 
@@ -288,6 +290,7 @@ void Simulation::init(const SimulationParams& params, const SimulationCheckpoint
     controller_interval_ = controller_interval(sys, dt_);
     ell_ = restart->angular_momentum;
     work_in_ = restart->work_in;
+    midpoint_dissipated_ = restart->midpoint_damping;
     if (drag_) drag_->set_history(restart->drag);
     guard_.set_history(restart->guard_history);
     last_good_.emplace();
@@ -423,6 +426,7 @@ void Simulation::step() {
   ++step_;
   pose_shapes();
   evaluate_forces();
+  midpoint_damping();
 
   // Work done by the prescribed bodies over the step: minus the trapezoid of the reaction they receive.
   // Each particle's share by its owner, summed in index order (the same bits as one serial loop).
@@ -443,6 +447,140 @@ void Simulation::step() {
   }
 
   if (guard_.due(step_)) run_guard();
+}
+
+void Simulation::damping_product(const std::vector<Vec3>& du, const std::vector<Vec3>& dw, std::vector<Vec3>& f,
+                                 std::vector<Vec3>& m) {
+  const std::size_t n = sys_->state.size();
+  for_each_owned(&owners_, n, kParallelMin, [&](std::size_t i) {
+    f[i].setZero();
+    m[i].setZero();
+  });
+  ForceContext ctx{time_, dt_, step_};
+  ctx.owners = &owners_;
+  for (ForceTerm* t : damped_) t->add_damping_product(ctx, du, dw, f, m);
+}
+
+void Simulation::midpoint_damping() {
+  // lib/MODEL.md §6.5. F^n holds the damping forces -C v^{n-1/2} at the lagged velocity. The mid-step scheme
+  // evaluates them at v^{n-1/2} + u/2, u = v^{n+1/2} - v^{n-1/2}, i.e. solves (M + dt/2 C) u = dt F^n for the free
+  // particles (prescribed ones: u = 0) and adds -1/2 C u to every particle's force: the damping at the average of
+  // the two half-step velocities, whose explicit limit is 2/omega whatever the damping ratio (the lagged one's is
+  // (2/omega)(sqrt(1 + zeta^2) - zeta)). M is the mass and the world inertia at q^n (u's rotational part is an
+  // angular-velocity increment). Conjugate gradients preconditioned by M, started from the explicit increment
+  // u_0 = dt M^-1 F^n, a fixed number of iterations (params.damping_iterations): the same operations every step,
+  // so the same bits for a fixed thread count; dot products are summed in particle order.
+  damped_.clear();
+  for (ForceTerm* t : order_)
+    if (t->midpoint_damping()) damped_.push_back(t);
+  if (damped_.empty()) return;
+  ParticleState& s = sys_->state;
+  const std::size_t n = s.size();
+  if (cg_uv_.size() != n) {
+    for (auto* v : {&cg_uv_, &cg_uw_, &cg_pv_, &cg_pw_, &cg_rv_, &cg_rw_, &cg_zv_, &cg_zw_, &cg_luf_, &cg_lum_,
+                    &cg_lpf_, &cg_lpm_})
+      v->assign(n, Vec3::Zero());
+    cg_part_.assign(n, 0.0);
+  }
+  const double dt = dt_, h = 0.5 * dt_;
+  auto each = [&](auto&& f) { for_each_owned(&owners_, n, kParallelMin, f); };
+  auto sum_parts = [&]() {
+    double acc = 0.0;
+    for (std::size_t i = 0; i < n; ++i) acc += cg_part_[i];
+    return acc;
+  };
+  // u_0 = dt M^-1 F^n; zero for prescribed particles.
+  each([&](std::size_t i) {
+    if (s.is_free(i)) {
+      cg_uv_[i] = (dt / s.mass[i]) * s.force[i];
+      cg_uw_[i] = omega_from_l(s.q[i], s.inertia[i], dt * s.torque[i]);
+    } else {
+      cg_uv_[i].setZero();
+      cg_uw_[i].setZero();
+    }
+  });
+  damping_product(cg_uv_, cg_uw_, cg_luf_, cg_lum_);  // L(u) = -C u
+  // r_0 = dt F - (M + h C) u_0 = h L(u_0); z = M^-1 r; p = z.
+  each([&](std::size_t i) {
+    if (s.is_free(i)) {
+      cg_rv_[i] = h * cg_luf_[i];
+      cg_rw_[i] = h * cg_lum_[i];
+      cg_zv_[i] = cg_rv_[i] / s.mass[i];
+      cg_zw_[i] = omega_from_l(s.q[i], s.inertia[i], cg_rw_[i]);
+      cg_part_[i] = cg_rv_[i].dot(cg_zv_[i]) + cg_rw_[i].dot(cg_zw_[i]);
+    } else {
+      cg_rv_[i].setZero();
+      cg_rw_[i].setZero();
+      cg_zv_[i].setZero();
+      cg_zw_[i].setZero();
+      cg_part_[i] = 0.0;
+    }
+    cg_pv_[i] = cg_zv_[i];
+    cg_pw_[i] = cg_zw_[i];
+  });
+  double rz = sum_parts();
+  for (int k = 0; k < params_.damping_iterations && rz > 0.0; ++k) {
+    damping_product(cg_pv_, cg_pw_, cg_lpf_, cg_lpm_);
+    // A p = M p - h L(p); kept in (r's scratch is updated below) cg_z as A p.
+    each([&](std::size_t i) {
+      if (s.is_free(i)) {
+        const Mat3 R = s.q[i].toRotationMatrix();
+        const Vec3 Jp = R * s.inertia[i].cwiseProduct(R.transpose() * cg_pw_[i]);
+        cg_zv_[i] = s.mass[i] * cg_pv_[i] - h * cg_lpf_[i];
+        cg_zw_[i] = Jp - h * cg_lpm_[i];
+        cg_part_[i] = cg_pv_[i].dot(cg_zv_[i]) + cg_pw_[i].dot(cg_zw_[i]);
+      } else {
+        cg_part_[i] = 0.0;
+      }
+    });
+    const double pAp = sum_parts();
+    if (!(pAp > 0.0)) break;
+    const double alpha = rz / pAp;
+    const bool last = k + 1 == params_.damping_iterations;
+    each([&](std::size_t i) {
+      cg_luf_[i] += alpha * cg_lpf_[i];  // L(u) for every particle: prescribed ones receive the loads too
+      cg_lum_[i] += alpha * cg_lpm_[i];
+      if (!s.is_free(i)) {
+        cg_part_[i] = 0.0;
+        return;
+      }
+      cg_uv_[i] += alpha * cg_pv_[i];
+      cg_uw_[i] += alpha * cg_pw_[i];
+      if (last) return;
+      cg_rv_[i] -= alpha * cg_zv_[i];
+      cg_rw_[i] -= alpha * cg_zw_[i];
+      cg_zv_[i] = cg_rv_[i] / s.mass[i];
+      cg_zw_[i] = omega_from_l(s.q[i], s.inertia[i], cg_rw_[i]);
+      cg_part_[i] = cg_rv_[i].dot(cg_zv_[i]) + cg_rw_[i].dot(cg_zw_[i]);
+    });
+    if (last) break;
+    const double rz_new = sum_parts();
+    const double beta = rz_new / rz;
+    rz = rz_new;
+    each([&](std::size_t i) {
+      if (!s.is_free(i)) return;
+      cg_pv_[i] = cg_zv_[i] + beta * cg_pv_[i];
+      cg_pw_[i] = cg_zw_[i] + beta * cg_pw_[i];
+    });
+  }
+  // The correction -1/2 C u on every particle, and its work over the step at the whole-step velocities v^n
+  // (free: v^{n-1/2} + dt/2 F^n/m with the corrected F^n; prescribed: their own), booked as dissipation.
+  each([&](std::size_t i) {
+    const Vec3 df = 0.5 * cg_luf_[i], dm = 0.5 * cg_lum_[i];
+    s.force[i] += df;
+    s.torque[i] += dm;
+    switch (s.motion[i]) {
+      case Motion::free: {
+        const Vec3 vn = s.v[i] + (h / s.mass[i]) * s.force[i];
+        const Vec3 wn = omega_from_l(s.q[i], s.inertia[i], ell_[i] + h * s.torque[i]);
+        cg_part_[i] = df.dot(vn) + dm.dot(wn);
+        break;
+      }
+      case Motion::kinematic: cg_part_[i] = df.dot(s.v[i]) + dm.dot(s.omega[i]); break;
+      default: cg_part_[i] = 0.0;
+    }
+  });
+  midpoint_dissipated_ -= dt * sum_parts();
 }
 
 void Simulation::release(const std::vector<std::int32_t>& ids) {
@@ -496,6 +634,7 @@ EnergyLedger Simulation::ledger() const {
   e.kinetic = kin;
   e.gravity_potential = pot;
   for (const ForceTerm* t : order_) t->add_to_ledger(e);
+  e.beam_damping += midpoint_dissipated_;  // the mid-step correction (only beams take part, MODEL.md §6.5)
   return e;
 }
 
@@ -563,6 +702,7 @@ SimulationCheckpoint Simulation::checkpoint() const {
   c.dt = dt_;
   c.angular_momentum = ell_;
   c.work_in = work_in_;
+  c.midpoint_damping = midpoint_dissipated_;
   if (drag_) c.drag = drag_->history();
   c.guard_history = guard_.history();
   c.released = released_;

@@ -76,6 +76,9 @@ struct SimulationParams {
   StepEstimate step_estimate = StepEstimate::spectral;  ///< which estimate is dt_crit (stable_step.hpp)
   bool initial_velocity_half_step = false;  ///< state.v/omega already hold v^{−½}, omega^{−½}
   int rotation_iterations = 3;      ///< fixed-point passes for R^{n+½} (>= 1; 2+ recommended)
+  /// Conjugate-gradient iterations of the mid-step damping solve (used when a term's midpoint_damping() is true;
+  /// run.damping_iterations, lib/MODEL.md §6.5; >= 1).
+  int damping_iterations = 3;
   GuardParams guard;
 };
 
@@ -96,6 +99,8 @@ struct SimulationCheckpoint {
   double dt = 0.0;                     ///< [s]
   std::vector<Vec3> angular_momentum;  ///< l^{n−½}, world frame, per particle [kg m^2 s^-1]
   double work_in = 0.0;                ///< cumulative [J]
+  /// Dissipation of the mid-step damping correction (lib/MODEL.md §6.5), cumulative [J]; 0 with lagged damping.
+  double midpoint_damping = 0.0;
   hydro::Drag::History drag;           ///< empty unless water.enabled
   std::deque<InstabilityGuard::Record> guard_history;
   /// Particles set free by release() since t = 0, in release order (the restart sets them free again).
@@ -182,6 +187,9 @@ class Simulation {
   void run_guard();
   void pose_shapes();
   void refresh_owners();
+  void midpoint_damping();
+  void damping_product(const std::vector<Vec3>& du, const std::vector<Vec3>& dw, std::vector<Vec3>& f,
+                       std::vector<Vec3>& m);
 
   std::unique_ptr<System> sys_;
   SimulationParams params_;
@@ -201,6 +209,12 @@ class Simulation {
   std::optional<GoodState> last_good_;
   std::vector<std::int32_t> released_, release_buf_;
   std::int64_t controller_interval_ = 1;  ///< steps between the controller's selections
+  // Mid-step damping (lib/MODEL.md §6.5): the terms that take part, the solve's vectors (6 per particle: translation,
+  // rotation) and the cumulative dissipation of the correction.
+  std::vector<ForceTerm*> damped_;
+  std::vector<Vec3> cg_uv_, cg_uw_, cg_pv_, cg_pw_, cg_rv_, cg_rw_, cg_zv_, cg_zw_, cg_luf_, cg_lum_, cg_lpf_, cg_lpm_;
+  std::vector<double> cg_part_;
+  double midpoint_dissipated_ = 0.0;
 };
 
 }  // namespace ridgedem::integrate

@@ -179,6 +179,7 @@ void write_file(const std::string& tmp, const Checkpoint& cp) {
     h5::write_attr(g, "step", sim.step);
     h5::write_attr(g, "dt", sim.dt);
     h5::write_attr(g, "work_in", sim.work_in);
+    h5::write_attr(g, "midpoint_damping", sim.midpoint_damping);
     write3(g, "angular_momentum", sim.angular_momentum);
     h5::write_attr(g, "drag_has_previous", std::int64_t{sim.drag.has_previous ? 1 : 0});
     h5::write_attr(g, "drag_dissipated", sim.drag.dissipated);
@@ -311,6 +312,8 @@ Checkpoint read_checkpoint(const std::string& path) {
       sim.step = h5::read_attr_int(g, "step");
       sim.dt = h5::read_attr_double(g, "dt");
       sim.work_in = h5::read_attr_double(g, "work_in");
+      // Absent in checkpoints of builds before the mid-step damping (they ran with lagged damping: 0).
+      sim.midpoint_damping = h5::has_attr(g, "midpoint_damping") ? h5::read_attr_double(g, "midpoint_damping") : 0.0;
       sim.angular_momentum = read3(g, "angular_momentum");
       sim.drag.has_previous = h5::read_attr_int(g, "drag_has_previous") != 0;
       sim.drag.dissipated = h5::read_attr_double(g, "drag_dissipated");

@@ -600,6 +600,21 @@ void run_keys(std::vector<KeyDef>& k) {
                        "simulated time between repeats of the stable-step estimate during a run (series column dt_crit, "
                        "/meta dt_crit_min; it never changes the step); 0 = only at the start");
     k.push_back(nonneg(si));
+    KeyDef dv = typed(ValueType::string, "run", "damping_velocity", std::string("lagged"),
+                      "velocity of the beams' viscous damping: \"lagged\" = v^{n-1/2}, standard explicit DEM, whose "
+                      "step limit shrinks with the damping ratio ((2/omega)(sqrt(1+zeta^2) - zeta), 0.38 x 2/omega "
+                      "for the lattice's top mode at zeta = 1.13); \"midpoint\" = the average of v^{n-1/2} and "
+                      "v^{n+1/2} (solved for by run.damping_iterations conjugate-gradient iterations per step), "
+                      "whose limit is 2/omega (MODEL.md §6.5)");
+    dv.allowed = {"lagged", "midpoint"};
+    k.push_back(unscaled(dv));
+    KeyDef di = typed(ValueType::integer, "run", "damping_iterations",
+                      std::int64_t{integrate::SimulationParams{}.damping_iterations},
+                      "conjugate-gradient iterations of the mid-step damping solve per step (run.damping_velocity = "
+                      "\"midpoint\"; MODEL.md §6.5)");
+    di.min = 1;
+    di.max = 50;
+    k.push_back(unscaled(di));
     k.push_back(typed(ValueType::boolean, "run", "allow_unstable", false,
                       "run even if dt exceeds the stable-step estimate (otherwise the case is refused)"));
     // 10 %: stable runs drift by -0.9 ... +2.8 % (cases/mini at the auto step and 2.1x it: never above 0; a floe

@@ -50,6 +50,7 @@ void read_material(const CaseValues& v, const char* sec, std::size_t index, doub
   const Value& gf = v.at(sec, "G_f", index);
   m.G_f = std::holds_alternative<double>(gf) ? std::get<double>(gf) : std::numeric_limits<double>::quiet_NaN();
   o.damping = v.string(sec, "damping", index);
+  o.midpoint_damping = v.string("run", "damping_velocity") == "midpoint";
   o.damping_params = {{"zeta", v.number(sec, "damping_ratio", index)}};
   o.criterion = v.string(sec, "criterion", index);
   o.softening = v.string(sec, "softening", index);
@@ -106,6 +107,7 @@ CaseSpec case_spec_from_values(CaseValues values, std::string base_dir, std::str
   c.run.allow_unstable = v.boolean("run", "allow_unstable");
   c.run.stable_step = v.string("run", "stable_step");
   c.run.stable_step_interval = v.number("run", "stable_step_interval");
+  c.run.damping_iterations = static_cast<int>(v.integer("run", "damping_iterations"));
   c.run.ledger_tolerance = v.number("run", "ledger_tolerance");
   c.run.duration = v.number("run", "duration");
   c.run.seed = static_cast<std::uint64_t>(v.integer("run", "seed"));

@@ -28,6 +28,7 @@ struct RunSpec {
   bool allow_unstable = false;
   std::string stable_step;   ///< run.stable_step: "spectral" | "bound"
   double stable_step_interval = 0.0;  ///< run.stable_step_interval [s]: the estimate repeated during the run
+  int damping_iterations = 0;         ///< run.damping_iterations (run.damping_velocity is in the beam options)
   double ledger_tolerance = 0.0;  ///< from the schema (run.ledger_tolerance)
   double duration = 0.0;     ///< [s]
   std::uint64_t seed = 0;

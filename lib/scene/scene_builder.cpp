@@ -178,6 +178,7 @@ integrate::SimulationParams simulation_params(const CaseSpec& spec) {
   p.dt_auto = !spec.run.dt.has_value();
   p.dt = spec.run.dt.value_or(0.0);
   p.dt_safety = spec.run.dt_safety;
+  p.damping_iterations = spec.run.damping_iterations;
   p.allow_unstable = spec.run.allow_unstable;
   p.step_estimate = step_estimate(spec);
   return p;

@@ -278,3 +278,63 @@ runs:
   cs2.0-s9: {set: cs2.0, paired: false, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 9, set_opts: ["run.dt_safety=0.5", "ridging.cell_size_ratio=2.0"], fidelity: paper, delta_end: 1.6}
   cs1.0-s10: {set: cs1.0, paired: false, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 10, set_opts: ["run.dt_safety=0.5", "ridging.cell_size_ratio=1.0"], fidelity: paper, delta_end: 1.6}
   cs2.0-s10: {set: cs2.0, paired: false, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 10, set_opts: ["run.dt_safety=0.5", "ridging.cell_size_ratio=2.0"], fidelity: paper, delta_end: 1.6}
+  mid-s1: {set: mid, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 1, set_opts: ["run.damping_velocity=midpoint"], fidelity: paper, delta_end: 1.6}
+  midhalf-s1: {set: midhalf, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 1, set_opts: ["run.damping_velocity=midpoint", "run.dt_safety=0.4"], fidelity: paper, delta_end: 1.6}
+  mid-s2: {set: mid, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 2, set_opts: ["run.damping_velocity=midpoint"], fidelity: paper, delta_end: 1.6}
+  midhalf-s2: {set: midhalf, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 2, set_opts: ["run.damping_velocity=midpoint", "run.dt_safety=0.4"], fidelity: paper, delta_end: 1.6}
+  mid-s3: {set: mid, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 3, set_opts: ["run.damping_velocity=midpoint"], fidelity: paper, delta_end: 1.6}
+  midhalf-s3: {set: midhalf, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 3, set_opts: ["run.damping_velocity=midpoint", "run.dt_safety=0.4"], fidelity: paper, delta_end: 1.6}
+  mid-s4: {set: mid, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 4, set_opts: ["run.damping_velocity=midpoint"], fidelity: paper, delta_end: 1.6}
+  midhalf-s4: {set: midhalf, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 4, set_opts: ["run.damping_velocity=midpoint", "run.dt_safety=0.4"], fidelity: paper, delta_end: 1.6}
+  mid-s5: {set: mid, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 5, set_opts: ["run.damping_velocity=midpoint"], fidelity: paper, delta_end: 1.6}
+  midhalf-s5: {set: midhalf, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 5, set_opts: ["run.damping_velocity=midpoint", "run.dt_safety=0.4"], fidelity: paper, delta_end: 1.6}
+  mid-s6: {set: mid, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 6, set_opts: ["run.damping_velocity=midpoint"], fidelity: paper, delta_end: 1.6}
+  midhalf-s6: {set: midhalf, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 6, set_opts: ["run.damping_velocity=midpoint", "run.dt_safety=0.4"], fidelity: paper, delta_end: 1.6}
+  mid-s7: {set: mid, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 7, set_opts: ["run.damping_velocity=midpoint"], fidelity: paper, delta_end: 1.6}
+  midhalf-s7: {set: midhalf, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 7, set_opts: ["run.damping_velocity=midpoint", "run.dt_safety=0.4"], fidelity: paper, delta_end: 1.6}
+  mid-s8: {set: mid, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 8, set_opts: ["run.damping_velocity=midpoint"], fidelity: paper, delta_end: 1.6}
+  midhalf-s8: {set: midhalf, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 8, set_opts: ["run.damping_velocity=midpoint", "run.dt_safety=0.4"], fidelity: paper, delta_end: 1.6}
+  mid-s9: {set: mid, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 9, set_opts: ["run.damping_velocity=midpoint"], fidelity: paper, delta_end: 1.6}
+  midhalf-s9: {set: midhalf, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 9, set_opts: ["run.damping_velocity=midpoint", "run.dt_safety=0.4"], fidelity: paper, delta_end: 1.6}
+  mid-s10: {set: mid, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 10, set_opts: ["run.damping_velocity=midpoint"], fidelity: paper, delta_end: 1.6}
+  midhalf-s10: {set: midhalf, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 10, set_opts: ["run.damping_velocity=midpoint", "run.dt_safety=0.4"], fidelity: paper, delta_end: 1.6}
+  mid-s11: {set: mid, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 11, set_opts: ["run.damping_velocity=midpoint"], fidelity: paper, delta_end: 1.6}
+  midhalf-s11: {set: midhalf, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 11, set_opts: ["run.damping_velocity=midpoint", "run.dt_safety=0.4"], fidelity: paper, delta_end: 1.6}
+  mid-s12: {set: mid, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 12, set_opts: ["run.damping_velocity=midpoint"], fidelity: paper, delta_end: 1.6}
+  midhalf-s12: {set: midhalf, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 12, set_opts: ["run.damping_velocity=midpoint", "run.dt_safety=0.4"], fidelity: paper, delta_end: 1.6}
+  mid-s13: {set: mid, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 13, set_opts: ["run.damping_velocity=midpoint"], fidelity: paper, delta_end: 1.6}
+  midhalf-s13: {set: midhalf, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 13, set_opts: ["run.damping_velocity=midpoint", "run.dt_safety=0.4"], fidelity: paper, delta_end: 1.6}
+  mid-s14: {set: mid, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 14, set_opts: ["run.damping_velocity=midpoint"], fidelity: paper, delta_end: 1.6}
+  midhalf-s14: {set: midhalf, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 14, set_opts: ["run.damping_velocity=midpoint", "run.dt_safety=0.4"], fidelity: paper, delta_end: 1.6}
+  mid-s15: {set: mid, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 15, set_opts: ["run.damping_velocity=midpoint"], fidelity: paper, delta_end: 1.6}
+  midhalf-s15: {set: midhalf, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 15, set_opts: ["run.damping_velocity=midpoint", "run.dt_safety=0.4"], fidelity: paper, delta_end: 1.6}
+  mid-s16: {set: mid, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 16, set_opts: ["run.damping_velocity=midpoint"], fidelity: paper, delta_end: 1.6}
+  midhalf-s16: {set: midhalf, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 16, set_opts: ["run.damping_velocity=midpoint", "run.dt_safety=0.4"], fidelity: paper, delta_end: 1.6}
+  mid-s17: {set: mid, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 17, set_opts: ["run.damping_velocity=midpoint"], fidelity: paper, delta_end: 1.6}
+  midhalf-s17: {set: midhalf, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 17, set_opts: ["run.damping_velocity=midpoint", "run.dt_safety=0.4"], fidelity: paper, delta_end: 1.6}
+  mid-s18: {set: mid, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 18, set_opts: ["run.damping_velocity=midpoint"], fidelity: paper, delta_end: 1.6}
+  midhalf-s18: {set: midhalf, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 18, set_opts: ["run.damping_velocity=midpoint", "run.dt_safety=0.4"], fidelity: paper, delta_end: 1.6}
+  mid-s19: {set: mid, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 19, set_opts: ["run.damping_velocity=midpoint"], fidelity: paper, delta_end: 1.6}
+  midhalf-s19: {set: midhalf, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 19, set_opts: ["run.damping_velocity=midpoint", "run.dt_safety=0.4"], fidelity: paper, delta_end: 1.6}
+  mid-s20: {set: mid, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 20, set_opts: ["run.damping_velocity=midpoint"], fidelity: paper, delta_end: 1.6}
+  midhalf-s20: {set: midhalf, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 20, set_opts: ["run.damping_velocity=midpoint", "run.dt_safety=0.4"], fidelity: paper, delta_end: 1.6}
+  mid-s21: {set: mid, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 21, set_opts: ["run.damping_velocity=midpoint"], fidelity: paper, delta_end: 1.6}
+  midhalf-s21: {set: midhalf, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 21, set_opts: ["run.damping_velocity=midpoint", "run.dt_safety=0.4"], fidelity: paper, delta_end: 1.6}
+  mid-s22: {set: mid, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 22, set_opts: ["run.damping_velocity=midpoint"], fidelity: paper, delta_end: 1.6}
+  midhalf-s22: {set: midhalf, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 22, set_opts: ["run.damping_velocity=midpoint", "run.dt_safety=0.4"], fidelity: paper, delta_end: 1.6}
+  mid-s23: {set: mid, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 23, set_opts: ["run.damping_velocity=midpoint"], fidelity: paper, delta_end: 1.6}
+  midhalf-s23: {set: midhalf, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 23, set_opts: ["run.damping_velocity=midpoint", "run.dt_safety=0.4"], fidelity: paper, delta_end: 1.6}
+  mid-s24: {set: mid, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 24, set_opts: ["run.damping_velocity=midpoint"], fidelity: paper, delta_end: 1.6}
+  midhalf-s24: {set: midhalf, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 24, set_opts: ["run.damping_velocity=midpoint", "run.dt_safety=0.4"], fidelity: paper, delta_end: 1.6}
+  mid-s25: {set: mid, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 25, set_opts: ["run.damping_velocity=midpoint"], fidelity: paper, delta_end: 1.6}
+  midhalf-s25: {set: midhalf, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 25, set_opts: ["run.damping_velocity=midpoint", "run.dt_safety=0.4"], fidelity: paper, delta_end: 1.6}
+  mid-s26: {set: mid, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 26, set_opts: ["run.damping_velocity=midpoint"], fidelity: paper, delta_end: 1.6}
+  midhalf-s26: {set: midhalf, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 26, set_opts: ["run.damping_velocity=midpoint", "run.dt_safety=0.4"], fidelity: paper, delta_end: 1.6}
+  mid-s27: {set: mid, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 27, set_opts: ["run.damping_velocity=midpoint"], fidelity: paper, delta_end: 1.6}
+  midhalf-s27: {set: midhalf, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 27, set_opts: ["run.damping_velocity=midpoint", "run.dt_safety=0.4"], fidelity: paper, delta_end: 1.6}
+  mid-s28: {set: mid, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 28, set_opts: ["run.damping_velocity=midpoint"], fidelity: paper, delta_end: 1.6}
+  midhalf-s28: {set: midhalf, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 28, set_opts: ["run.damping_velocity=midpoint", "run.dt_safety=0.4"], fidelity: paper, delta_end: 1.6}
+  mid-s29: {set: mid, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 29, set_opts: ["run.damping_velocity=midpoint"], fidelity: paper, delta_end: 1.6}
+  midhalf-s29: {set: midhalf, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 29, set_opts: ["run.damping_velocity=midpoint", "run.dt_safety=0.4"], fidelity: paper, delta_end: 1.6}
+  mid-s30: {set: mid, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 30, set_opts: ["run.damping_velocity=midpoint"], fidelity: paper, delta_end: 1.6}
+  midhalf-s30: {set: midhalf, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 30, set_opts: ["run.damping_velocity=midpoint", "run.dt_safety=0.4"], fidelity: paper, delta_end: 1.6}
