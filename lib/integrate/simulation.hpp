@@ -78,7 +78,7 @@ struct SimulationParams {
   int rotation_iterations = 3;      ///< fixed-point passes for R^{n+½} (>= 1; 2+ recommended)
   /// Conjugate-gradient iterations of the mid-step damping solve (used when a term's midpoint_damping() is true;
   /// run.damping_iterations, lib/MODEL.md §6.5; >= 1).
-  int damping_iterations = 3;
+  int damping_iterations = 1;
   GuardParams guard;
 };
 
