@@ -26,6 +26,12 @@ const std::vector<FidelityPreset>& fidelity_presets() {
             "lab/S1, 1.2x for lab/S4 (cases/README.md \"Time steps\"); on cases/mini, 30 paired seeds against half "
             "this step: F_mean -0.3 % [-1.5, +0.9], D* +4.6 % [-1.8, +10.9], broken beams -2.8 % [-5.4, -0.2] "
             "(validation/accuracy-speed/README.md)"},
+           {"run.damping_velocity", std::string("midpoint"),
+            "the beams' damping at the mid-step velocity (lib/MODEL.md 6.5): the explicit limit becomes 2/omega "
+            "instead of 0.38-0.40 x 2/omega, 2.6x fewer steps at the same dt_safety (lab/S1 auto step 4.6e-4 s "
+            "instead of 1.75e-4 s); on cases/mini, 30 paired seeds against the reference (lagged, half the auto "
+            "step): F_mean -0.3 % [-1.4, +0.8], D* +5.0 % [-1.0, +11.0], broken beams +0.8 % [-1.8, +3.4] at 4.3x "
+            "fewer particle-steps (validation/accuracy-speed/README.md)"},
            // An entry is one line {key, value, reason}; the key must be a plain-section key of case_schema.cpp
            // (test_fidelity checks every entry against the schema).
            {"ridging.far_field", std::string("kinematic"),
