@@ -179,15 +179,17 @@ Cost measure_cost(const scene::CaseSpec& spec, scene::BuiltScene& built, double 
   if (o.far_field_distance && !ff.on) ff = {true, *o.far_field_distance, "assumed (--far-field-distance)"};
   c.ps = run::predict_particle_steps(spec, built, sim.system().state, built.dt, now, ff);
   c.k = coefficients(o.calibration);
+  const bool midpoint = ix.beams && ix.beams->midpoint_damping();
   c.wall = run::predict_wall_time(c.ps, c.k.c, built.dt, c.build_s + c.construct_s, c.construct_s,
-                                  spec.run.stable_step_interval);
+                                  spec.run.stable_step_interval, midpoint);
   return c;
 }
 
 std::string coefficients_text(const Coefficients& k) {
   std::ostringstream o;
   o << std::setprecision(3) << "a = " << k.c.intact_us << ", b = " << k.c.rubble_us << ", c = " << k.c.contact_us
-    << ", d = " << k.c.kinematic_us << " µs per step at " << k.c.threads << " threads, ";
+    << ", d = " << k.c.kinematic_us << ", e = " << k.c.midpoint_us << " µs per step at " << k.c.threads
+    << " threads, ";
   if (k.source == "file") o << "from " << k.path << " (" << k.c.machine << ", " << k.c.date << ")";
   else o << "calibrated in-process in " << std::setprecision(2) << k.c.seconds << " s (" << k.note << ")";
   return o.str();
@@ -242,6 +244,7 @@ void print_json(const std::string& path, const std::vector<std::string>& overrid
             << ", \"cost_rubble_us\": " << json_number(c.k.c.rubble_us)
             << ", \"cost_contact_us\": " << json_number(c.k.c.contact_us)
             << ", \"cost_kinematic_us\": " << json_number(c.k.c.kinematic_us)
+            << ", \"cost_midpoint_us\": " << json_number(c.k.c.midpoint_us)
             << ", \"cost_threads\": " << c.k.c.threads
             << ", \"cost_source\": " << json_string(c.k.source)
             << ", \"cost_file\": " << json_string(c.k.path)
@@ -399,8 +402,8 @@ CommandRegistrar reg{Command{"info", "show build facts; with a case: the resolve
                              "           (predicted), cost_core_seconds (wall_seconds x threads), particle_steps_intact,\n"
                              "           particle_steps_rubble, contact_steps, particle_steps_kinematic, far_field(_distance),\n"
                              "           wall_seconds_steps/_setup/_estimates, cost_intact_us, cost_rubble_us,\n"
-                             "           cost_contact_us, cost_kinematic_us, cost_threads, cost_source (file or in-process),\n"
-                             "           cost_file, cost_date, timed_steps_wall_seconds (the first steps extrapolated,\n"
+                             "           cost_contact_us, cost_kinematic_us, cost_midpoint_us, cost_threads,\n"
+                             "           cost_source (file or in-process), cost_file, cost_date, timed_steps_wall_seconds (the first steps extrapolated,\n"
                              "           set-up included: the former estimate) and ledger_closure\n\n"
                              "The wall time is predicted from particle-steps by kind (intact, rubble, contact,\n"
                              "kinematic; cases/README.md, Cost of a run) and this machine's per-kind costs at the current thread\n"

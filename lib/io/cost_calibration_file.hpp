@@ -4,7 +4,9 @@
 // ~/.cache/ridgedem/cost.toml. A table names its machine, threads, UTC date and the commit that measured it, and
 // the four coefficients in µs of wall time per step:
 //   intact_us (a, per intact floe particle), rubble_us (b, per floe particle that lost a beam, or a loose body),
-//   contact_us (c, per force-carrying contact), kinematic_us (d, per kinematic or fixed body).
+//   contact_us (c, per force-carrying contact), kinematic_us (d, per kinematic or fixed body), and midpoint_us (e,
+//   per intact or rubble particle, added for runs with run.damping_velocity = "midpoint": the damping solve of
+//   lib/MODEL.md §6.5; optional on reading, 0 in files of builds before it).
 #pragma once
 #include <optional>
 #include <string>
@@ -21,6 +23,7 @@ struct CostCalibration {
   double rubble_us = 0.0;    ///< b [µs per particle-step]
   double contact_us = 0.0;   ///< c [µs per contact-step]
   double kinematic_us = 0.0; ///< d [µs per particle-step]
+  double midpoint_us = 0.0;  ///< e [µs per intact or rubble particle-step] with mid-step damping
   double seconds = 0.0;      ///< wall time the calibration took [s]
 };
 

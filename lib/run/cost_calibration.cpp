@@ -83,9 +83,9 @@ CalibrationScene time_steps(const std::string& name, integrate::Simulation& sim,
   return cs;
 }
 
-CalibrationScene time_scene(const std::string& name, double seconds) {
+CalibrationScene time_scene(const std::string& name, double seconds, const std::vector<std::string>& sets = {}) {
   const std::string source = "cases/calibration/" + name + ".toml";
-  const scene::CaseSpec spec = io::read_case_text(scene_text(name), source, ".", {});
+  const scene::CaseSpec spec = io::read_case_text(scene_text(name), source, ".", sets);
   scene::BuiltScene built = scene::build_scene(spec);
   const scene::Interactions ix = built.interactions;
   integrate::Simulation sim(std::move(built.system), scene::simulation_params(spec, built));
@@ -129,11 +129,17 @@ Calibration calibrate_cost(double seconds, const std::string& rubble_state) {
                            c.kinematic_us * r.counts.kinematic) / r.counts.rubble,
                           "rubble_us", cal.warnings);
   else cal.warnings.push_back("the rubble scene has no rubble: rubble_us = intact_us"), c.rubble_us = c.intact_us;
+  // e: the intact scene again with mid-step damping (lib/MODEL.md §6.5; its step is larger, its cost per step is
+  // that of the same floe plus the damping solve), per intact or rubble particle.
+  CalibrationScene m = time_scene("intact", seconds, {"run.damping_velocity=midpoint"});
+  m.name = "intact-mid";
+  if (m.counts.intact + m.counts.rubble > 0)
+    c.midpoint_us = clamped((m.step_us - i.step_us) / (m.counts.intact + m.counts.rubble), "midpoint_us", cal.warnings);
   c.machine = io::machine_name();
   c.threads = omp_get_max_threads();
   c.date = utc_now();
   c.commit = build_info::commit();
-  cal.scenes = {k, i, r};
+  cal.scenes = {k, i, r, m};
   c.seconds = since(t0);
   return cal;
 }

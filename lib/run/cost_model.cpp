@@ -5,14 +5,15 @@
 
 namespace ridgedem::run {
 
-double step_cost_us(const io::CostCalibration& c, const KindCounts& k) {
-  return c.intact_us * k.intact + c.rubble_us * k.rubble + c.contact_us * k.contacts + c.kinematic_us * k.kinematic;
+double step_cost_us(const io::CostCalibration& c, const KindCounts& k, bool midpoint) {
+  return c.intact_us * k.intact + c.rubble_us * k.rubble + c.contact_us * k.contacts + c.kinematic_us * k.kinematic +
+         (midpoint ? c.midpoint_us * (k.intact + k.rubble) : 0.0);
 }
 
 WallTime predict_wall_time(const ParticleSteps& ps, const io::CostCalibration& c, double dt, double setup_s,
-                           double estimate_s, double estimate_interval) {
+                           double estimate_s, double estimate_interval, bool midpoint) {
   WallTime w;
-  w.steps_s = 1e-6 * step_cost_us(c, ps.total);
+  w.steps_s = 1e-6 * step_cost_us(c, ps.total, midpoint);
   w.setup_s = setup_s;
   const double duration = ps.steps * dt;
   if (estimate_interval > 0.0 && std::isfinite(duration)) w.estimates = std::floor(duration / estimate_interval);

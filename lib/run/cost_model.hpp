@@ -1,6 +1,7 @@
 // ridgedem/run/cost_model.hpp — a run's wall time from its particle-steps by kind (run/particle_steps.hpp) and
 // the machine's per-kind costs (io/cost_calibration_file.hpp, run/cost_calibration.hpp):
-//   wall = setup + Σ_steps (a N_intact + b N_rubble + c N_contacts + d N_kinematic) + estimates,
+//   wall = setup + Σ_steps (a N_intact + b N_rubble + c N_contacts + d N_kinematic [+ e (N_intact + N_rubble)]) +
+//          estimates, the e term for runs with mid-step damping (run.damping_velocity = "midpoint"),
 // with setup the measured scene build and Simulation construction (its stable-step estimate), and estimates the
 // stable-step re-estimates of the run (one per run.stable_step_interval of simulated time, each costing the
 // measured construction's estimate scaled by the run's mean (intact + rubble + contacts) over the built scene's:
@@ -19,12 +20,12 @@ struct WallTime {
   double total_s = 0.0;      ///< [s]
 };
 
-/// Per-step cost [µs] of the kinds `k` under `c`.
-double step_cost_us(const io::CostCalibration& c, const KindCounts& k);
+/// Per-step cost [µs] of the kinds `k` under `c`; `midpoint`: the run uses mid-step damping.
+double step_cost_us(const io::CostCalibration& c, const KindCounts& k, bool midpoint = false);
 
 /// `setup_s`: measured build + construction [s]; `estimate_s`: one stable-step estimate at the start [s];
 /// `estimate_interval`: run.stable_step_interval [s] (<= 0: none during the run).
 WallTime predict_wall_time(const ParticleSteps& ps, const io::CostCalibration& c, double dt, double setup_s,
-                           double estimate_s, double estimate_interval);
+                           double estimate_s, double estimate_interval, bool midpoint = false);
 
 }  // namespace ridgedem::run

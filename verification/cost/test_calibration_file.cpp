@@ -39,6 +39,7 @@ io::CostCalibration entry(const std::string& machine, int threads, double a) {
   c.rubble_us = 2.0 * a;
   c.contact_us = 0.123456789;
   c.kinematic_us = 0.05;
+  c.midpoint_us = 0.07;
   c.seconds = 4.5;
   return c;
 }
@@ -82,6 +83,7 @@ TEST_CASE("the calibration file round trip", "[cost]") {
   CHECK(a2->rubble_us == Approx(1.8).epsilon(1e-5));
   CHECK(a2->contact_us == Approx(0.123456789).epsilon(1e-5));
   CHECK(a2->kinematic_us == Approx(0.05).epsilon(1e-5));
+  CHECK(a2->midpoint_us == Approx(0.07).epsilon(1e-5));
   CHECK(a2->date == "2026-12-21T23:00:00Z");
   CHECK(a2->commit == "abc1234");
   CHECK(a2->seconds == Approx(4.5));
@@ -100,6 +102,9 @@ TEST_CASE("a malformed calibration file names the key", "[cost]") {
   const std::string path = (dir / "bad.toml").string();
   write(path, kGood);
   CHECK(key_of_error(path) == "(no error)");
+  CHECK(io::read_cost_calibrations(path).front().midpoint_us == 0.0);  // optional: files of builds before it
+  write(path, std::string(kGood) + "midpoint_us = -1.0\n");
+  CHECK(key_of_error(path) == "calibration[0].midpoint_us");
   std::string missing = std::string(kGood) + "\n" + kGood;
   missing.erase(missing.rfind("contact_us = 0.5\n"), 17);
   write(path, missing);
