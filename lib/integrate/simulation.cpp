@@ -451,11 +451,7 @@ void Simulation::step() {
 
 void Simulation::damping_product(const std::vector<Vec3>& du, const std::vector<Vec3>& dw, std::vector<Vec3>& f,
                                  std::vector<Vec3>& m) {
-  const std::size_t n = sys_->state.size();
-  for_each_owned(&owners_, n, kParallelMin, [&](std::size_t i) {
-    f[i].setZero();
-    m[i].setZero();
-  });
+  // f and m are zero on entry (the caller's preceding loop zeroes them: one parallel region less).
   ForceContext ctx{time_, dt_, step_};
   ctx.owners = &owners_;
   for (ForceTerm* t : damped_) t->add_damping_product(ctx, du, dw, f, m);
@@ -498,6 +494,8 @@ void Simulation::midpoint_damping() {
       cg_uv_[i].setZero();
       cg_uw_[i].setZero();
     }
+    cg_luf_[i].setZero();
+    cg_lum_[i].setZero();
   });
   damping_product(cg_uv_, cg_uw_, cg_luf_, cg_lum_);  // L(u) = -C u
   // r_0 = dt F - (M + h C) u_0 = h L(u_0); z = M^-1 r; p = z.
@@ -517,6 +515,8 @@ void Simulation::midpoint_damping() {
     }
     cg_pv_[i] = cg_zv_[i];
     cg_pw_[i] = cg_zw_[i];
+    cg_lpf_[i].setZero();
+    cg_lpm_[i].setZero();
   });
   double rz = sum_parts();
   for (int k = 0; k < params_.damping_iterations && rz > 0.0; ++k) {
@@ -558,6 +558,8 @@ void Simulation::midpoint_damping() {
     const double beta = rz_new / rz;
     rz = rz_new;
     each([&](std::size_t i) {
+      cg_lpf_[i].setZero();
+      cg_lpm_[i].setZero();
       if (!s.is_free(i)) return;
       cg_pv_[i] = cg_zv_[i] + beta * cg_pv_[i];
       cg_pw_[i] = cg_zw_[i] + beta * cg_pw_[i];

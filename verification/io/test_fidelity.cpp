@@ -166,13 +166,18 @@ TEST_CASE("a preset changes exactly its listed keys", "[io][fidelity]") {
   CHECK_FALSE(fast.run.dt.has_value());  // "auto"
   CHECK(fast.values.string("contact", "torque") == "exact");
   CHECK(fast.values.string("ridging", "far_field") == "kinematic");
-  REQUIRE(fast.fidelity.changes.size() == 2);  // torque: "exact" is already the schema default
+  CHECK(fast.values.string("run", "damping_velocity") == "midpoint");
+  CHECK(paper.values.string("run", "damping_velocity") == "lagged");
+  REQUIRE(fast.fidelity.changes.size() == 3);  // torque: "exact" is already the schema default
   CHECK(fast.fidelity.changes[0].path == "run.dt");
   CHECK(fast.fidelity.changes[0].case_gave);
-  CHECK(fast.fidelity.changes[1].path == "ridging.far_field");
+  CHECK(fast.fidelity.changes[1].path == "run.damping_velocity");
   CHECK_FALSE(fast.fidelity.changes[1].case_gave);
+  CHECK(fast.fidelity.changes[2].path == "ridging.far_field");
+  CHECK_FALSE(fast.fidelity.changes[2].case_gave);
   CHECK(fast.fidelity.summary() ==
         "run.dt = \"auto\" from run.fidelity = fast (the case gives 2e-05)\n"
+        "run.damping_velocity = \"midpoint\" from run.fidelity = fast (the default is \"lagged\")\n"
         "ridging.far_field = \"kinematic\" from run.fidelity = fast (the default is \"lattice\")\n");
   REQUIRE(paper.fidelity.changes.size() == 1);
   CHECK(paper.fidelity.changes[0].path == "contact.torque");
@@ -183,14 +188,17 @@ TEST_CASE("a preset changes exactly its listed keys", "[io][fidelity]") {
 TEST_CASE("--set beats the preset; the case file beats paper but not fast", "[io][fidelity]") {
   const std::string s1 = sources()[0].text;
   {
-    const scene::CaseSpec c = io::read_case_text(s1, "lab/S1", ".",
-                                                 {"run.fidelity=fast", "run.dt=1e-5", "ridging.far_field=lattice"});
+    const scene::CaseSpec c = io::read_case_text(
+        s1, "lab/S1", ".",
+        {"run.fidelity=fast", "run.dt=1e-5", "ridging.far_field=lattice", "run.damping_velocity=lagged"});
     CHECK(c.run.dt == std::optional<double>(1e-5));
     CHECK(c.values.string("ridging", "far_field") == "lattice");
+    CHECK(c.values.string("run", "damping_velocity") == "lagged");
     CHECK(c.fidelity.changes.empty());
-    CHECK(c.fidelity.kept == std::vector<std::string>{"run.dt", "ridging.far_field"});
+    CHECK(c.fidelity.kept == std::vector<std::string>{"run.dt", "run.damping_velocity", "ridging.far_field"});
     CHECK(c.fidelity.summary() ==
-          "run.dt: --set wins over run.fidelity = fast\nridging.far_field: --set wins over run.fidelity = fast\n");
+          "run.dt: --set wins over run.fidelity = fast\nrun.damping_velocity: --set wins over run.fidelity = fast\n"
+          "ridging.far_field: --set wins over run.fidelity = fast\n");
   }
   {
     const scene::CaseSpec c = io::read_case_text(s1, "lab/S1", ".", {"contact.torque=exact"});
@@ -212,6 +220,7 @@ TEST_CASE("--set beats the preset; the case file beats paper but not fast", "[io
   CHECK(f.values.string("contact", "torque") == "exact");
   CHECK(f.fidelity.summary() ==
         "run.dt = \"auto\" from run.fidelity = fast (the case gives 0.001)\n"
+        "run.damping_velocity = \"midpoint\" from run.fidelity = fast (the default is \"lagged\")\n"
         "contact.torque = \"exact\" from run.fidelity = fast (the case gives \"centroid\")\n");
 }
 
@@ -285,6 +294,8 @@ TEST_CASE("results record the fidelity; a resume keeps the first chunk's", "[io]
   // The case in force is still the first chunk's: the --set step, not the preset's "auto".
   CHECK(meta(second.result_path, "case_text").find("\ndt = 5e-04  # [s]\n") != std::string::npos);
   CHECK(meta(second.result_path, "fidelity") == "fast");
-  CHECK(meta(second.result_path, "fidelity_changes") == "run.dt: --set wins over run.fidelity = fast\n");
+  CHECK(meta(second.result_path, "fidelity_changes") ==
+        "run.damping_velocity = \"midpoint\" from run.fidelity = fast (the default is \"lagged\")\n"
+        "run.dt: --set wins over run.fidelity = fast\n");
   fs::remove_all(dir);
 }
