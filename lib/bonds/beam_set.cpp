@@ -86,6 +86,8 @@ BeamSet::BeamSet(std::vector<Beam> beams, const ParticleState& state, const Beam
     dslot_.resize(n);
     dlive_.assign(n, 0);
     dloads_.assign(n, EndLoads{});
+    dtouch_.assign(n_particles_, 0);
+    dparticles_.reserve(n_particles_);
   }
   inv_strength_.resize(n);
   for (std::size_t b = 0; b < n; ++b) inv_strength_[b] = Vec2(1.0 / beams_[b].sigma_f, 1.0 / beams_[b].tau_f);
@@ -329,11 +331,14 @@ void BeamSet::accumulate(const ForceContext& ctx, ParticleState& s) {
 
   // Deterministic gather: each particle sums its beams in ascending beam order.
   const std::int64_t np = static_cast<std::int64_t>(n_particles_);
+  const bool mid = midpoint_ && damp_on;
   for_each_owned(ctx.owners, static_cast<std::size_t>(np), static_cast<std::size_t>(kParallelMin), [&](std::size_t p) {
     Vec3 f = Vec3::Zero(), m = Vec3::Zero();
+    std::uint8_t touch = 0;
     for (std::int32_t e = inc_off_[p]; e < inc_off_[p + 1]; ++e) {
       const std::int32_t code = inc_[e];
       if (frozen_[code >> 1]) continue;  // zero loads (a frozen beam)
+      if (mid) touch |= dlive_[code >> 1];
       const EndLoads& L = loads_[code >> 1];
       if (code & 1) {
         f += L.f2;
@@ -345,7 +350,13 @@ void BeamSet::accumulate(const ForceContext& ctx, ParticleState& s) {
     }
     s.force[p] += f;
     s.torque[p] += m;
+    if (mid) dtouch_[p] = touch;
   });
+  if (mid) {  // the particles the damping product writes to, ascending (add_damping_product, damping_particles)
+    dparticles_.clear();
+    for (std::int64_t p = 0; p < np; ++p)
+      if (dtouch_[p]) dparticles_.push_back(static_cast<std::int32_t>(p));
+  }
 
   for (std::size_t t = 0; t < thread_event_.size(); t += kFlagStride) any_event = any_event || thread_event_[t] != 0;
   if (!any_event) return;
@@ -407,15 +418,15 @@ void BeamSet::add_damping_product(const ForceContext& ctx, const std::vector<Vec
     if (dlive_[b0]) product(b0);
     if (b1 != b0 && dlive_[b1]) product(b1);
   });
-  const std::int64_t np = static_cast<std::int64_t>(n_particles_);
-  for_each_owned(ctx.owners, static_cast<std::size_t>(np), static_cast<std::size_t>(kParallelMin), [&](std::size_t p) {
+  // Gathered over the particles with a damping slot only (dparticles_; an even split: scheduling only).
+  const ThreadBlocks* none = nullptr;
+  for_each_owned(none, dparticles_.size(), static_cast<std::size_t>(kParallelMin), [&](std::size_t k) {
+    const std::int32_t p = dparticles_[k];
     Vec3 fs = Vec3::Zero(), ms = Vec3::Zero();
-    bool any = false;
     for (std::int32_t e = inc_off_[p]; e < inc_off_[p + 1]; ++e) {
       const std::int32_t code = inc_[e];
       if (!dlive_[code >> 1]) continue;
       const EndLoads& L = dloads_[code >> 1];
-      any = true;
       if (code & 1) {
         fs += L.f2;
         ms += L.m2;
@@ -424,7 +435,6 @@ void BeamSet::add_damping_product(const ForceContext& ctx, const std::vector<Vec
         ms += L.m1;
       }
     }
-    if (!any) return;
     f[p] += fs;
     m[p] += ms;
   });

@@ -86,6 +86,7 @@ class BeamSet final : public ForceTerm {
   bool midpoint_damping() const override { return midpoint_ && damping_on_; }
   void add_damping_product(const ForceContext& ctx, const std::vector<Vec3>& du, const std::vector<Vec3>& dw,
                            std::vector<Vec3>& f, std::vector<Vec3>& m) override;
+  const std::vector<std::int32_t>& damping_particles() const override { return dparticles_; }
 
   std::size_t size() const { return beams_.size(); }
   const std::vector<Beam>& beams() const { return beams_; }
@@ -130,6 +131,8 @@ class BeamSet final : public ForceTerm {
   std::vector<DampingSlot> dslot_;
   std::vector<std::uint8_t> dlive_;  ///< 1: dslot_ holds the beam's damping of the last evaluation
   std::vector<EndLoads> dloads_;     ///< per-beam loads of the last add_damping_product()
+  std::vector<std::uint8_t> dtouch_;  ///< per particle: 1 if one of its beams has a damping slot (dlive_)
+  std::vector<std::int32_t> dparticles_;  ///< the particles with dtouch_, ascending
   std::vector<std::int32_t> inc_off_, inc_;
   // Per-beam slots written by the parallel loop.
   std::vector<EndLoads> loads_;

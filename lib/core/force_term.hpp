@@ -90,6 +90,12 @@ class ForceTerm {
   /// midpoint_damping() is true.
   virtual void add_damping_product(const ForceContext& ctx, const std::vector<Vec3>& du, const std::vector<Vec3>& dw,
                                    std::vector<Vec3>& f, std::vector<Vec3>& m) {}
+  /// The particles add_damping_product() writes to (ascending, from the last accumulate()): the solve runs over
+  /// these alone (a kinematic far field is most of a floe's cells and takes no part).
+  virtual const std::vector<std::int32_t>& damping_particles() const {
+    static const std::vector<std::int32_t> none;
+    return none;
+  }
 };
 
 }  // namespace ridgedem

@@ -2,6 +2,7 @@
 #include "integrate/simulation.hpp"
 
 #include <algorithm>
+#include <iterator>
 #include <cmath>
 #include <sstream>
 
@@ -479,13 +480,30 @@ void Simulation::midpoint_damping() {
     cg_part_.assign(n, 0.0);
   }
   const double dt = dt_, h = 0.5 * dt_;
-  auto each = [&](auto&& f) { for_each_owned(&owners_, n, kParallelMin, f); };
+  // Only the particles the damped terms write to take part (ascending): a particle without a damped beam has
+  // L(u) = 0 and its increment enters no product. One term (the beams): its list; more: their union.
+  const std::vector<std::int32_t>* ids = &damped_.front()->damping_particles();
+  if (damped_.size() > 1) {
+    cg_ids_.clear();
+    for (const ForceTerm* t : damped_) {
+      const auto& l = t->damping_particles();
+      cg_scratch_.clear();
+      std::set_union(cg_ids_.begin(), cg_ids_.end(), l.begin(), l.end(), std::back_inserter(cg_scratch_));
+      cg_ids_.swap(cg_scratch_);
+    }
+    ids = &cg_ids_;
+  }
+  const std::size_t m = ids->size();
+  const ThreadBlocks* even = nullptr;  // an even split of the list (scheduling only)
+  auto each = [&](auto&& f) {
+    for_each_owned(even, m, kParallelMin, [&](std::size_t k) { f(static_cast<std::size_t>((*ids)[k])); });
+  };
   auto sum_parts = [&]() {
     double acc = 0.0;
-    for (std::size_t i = 0; i < n; ++i) acc += cg_part_[i];
+    for (std::size_t k = 0; k < m; ++k) acc += cg_part_[static_cast<std::size_t>((*ids)[k])];
     return acc;
   };
-  // u_0 = dt M^-1 F^n; zero for prescribed particles.
+  // u_0 = dt M^-1 F^n; zero for prescribed particles. (Every loop below runs over the list.)
   each([&](std::size_t i) {
     if (s.is_free(i)) {
       cg_uv_[i] = (dt / s.mass[i]) * s.force[i];

@@ -214,6 +214,7 @@ class Simulation {
   std::vector<ForceTerm*> damped_;
   std::vector<Vec3> cg_uv_, cg_uw_, cg_pv_, cg_pw_, cg_rv_, cg_rw_, cg_zv_, cg_zw_, cg_luf_, cg_lum_, cg_lpf_, cg_lpm_;
   std::vector<double> cg_part_;
+  std::vector<std::int32_t> cg_ids_, cg_scratch_;  ///< the union of the damped terms' particles (more than one term)
   double midpoint_dissipated_ = 0.0;
 };
 
