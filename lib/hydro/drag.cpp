@@ -67,65 +67,6 @@ void integrate(const Poly& P, const Vec3& n, const Vec3& x, double& I0, Vec3& I1
 
 }  // namespace
 
-void Drag::build_moments() {
-  // Area moments of each face polygon about its area centroid, by fan triangles from the first vertex and the
-  // barycentric moment rules ∫ λ_i λ_j dA = A (1 + δ_ij)/12 and ∫ λ_i λ_j λ_k dA = A w_ijk/60 (w = 6, 2, 1 for three,
-  // two, no equal indices).
-  const auto& body = shapes_->body;
-  moment_start_.assign(body.size() + 1, 0);
-  for (std::size_t b = 0; b < body.size(); ++b)
-    moment_start_[b + 1] = moment_start_[b] + body[b].num_faces();
-  moments_.assign(static_cast<std::size_t>(moment_start_.back()), FaceMoments{});
-  static constexpr int kPair[6][2] = {{0, 0}, {0, 1}, {0, 2}, {1, 1}, {1, 2}, {2, 2}};
-  static constexpr int kTriple[10][3] = {{0, 0, 0}, {0, 0, 1}, {0, 0, 2}, {0, 1, 1}, {0, 1, 2},
-                                         {0, 2, 2}, {1, 1, 1}, {1, 1, 2}, {1, 2, 2}, {2, 2, 2}};
-  for (std::size_t b = 0; b < body.size(); ++b) {
-    const geometry::ConvexPolyhedron& P = body[b];
-    for (int f = 0; f < P.num_faces(); ++f) {
-      FaceMoments& M = moments_[static_cast<std::size_t>(moment_start_[b] + f)];
-      const int m = P.face_size(f);
-      const Vec3& n = P.normal(f);
-      if (m < 3) continue;
-      const Vec3 p0 = P.vertex(P.face_vertex(f, 0));
-      double A = 0.0;
-      Vec3 c = Vec3::Zero();
-      for (int k = 1; k + 1 < m; ++k) {
-        const Vec3 p1 = P.vertex(P.face_vertex(f, k)), p2 = P.vertex(P.face_vertex(f, k + 1));
-        const double a = 0.5 * (p1 - p0).cross(p2 - p0).dot(n);
-        A += a;
-        c += a * (p0 + p1 + p2) / 3.0;
-      }
-      if (!(A > 0.0)) continue;  // degenerate: left to the polygon path (area 0 = never used)
-      c /= A;
-      M.c = c;
-      for (int k = 0; k < m; ++k) M.rho = std::max(M.rho, (P.vertex(P.face_vertex(f, k)) - c).norm());
-      for (int k = 1; k + 1 < m; ++k) {
-        const Vec3 v[3] = {p0 - c, P.vertex(P.face_vertex(f, k)) - c, P.vertex(P.face_vertex(f, k + 1)) - c};
-        const double a = 0.5 * (v[1] - v[0]).cross(v[2] - v[0]).dot(n);
-        for (int q = 0; q < 6; ++q) {
-          const int x = kPair[q][0], y = kPair[q][1];
-          double s = 0.0;
-          for (int i = 0; i < 3; ++i)
-            for (int j = 0; j < 3; ++j) s += (i == j ? 2.0 : 1.0) * v[i][x] * v[j][y];
-          M.J[q] += a / 12.0 * s;
-        }
-        for (int q = 0; q < 10; ++q) {
-          const int x = kTriple[q][0], y = kTriple[q][1], z = kTriple[q][2];
-          double s = 0.0;
-          for (int i = 0; i < 3; ++i)
-            for (int j = 0; j < 3; ++j)
-              for (int k2 = 0; k2 < 3; ++k2) {
-                const double w = (i == j && j == k2) ? 6.0 : (i == j || j == k2 || i == k2) ? 2.0 : 1.0;
-                s += w * v[i][x] * v[j][y] * v[k2][z];
-              }
-          M.T[q] += a / 60.0 * s;
-        }
-      }
-      M.area = A;
-    }
-  }
-}
-
 Drag::Drag(const geometry::PosedShapes* shapes, const WaterParams& water, const std::vector<std::uint32_t>* exposed)
     : shapes_(shapes), water_(water), exposed_(exposed) {}
 
@@ -136,19 +77,15 @@ void Drag::accumulate(const ForceContext& ctx, ParticleState& state) {
     history_.torque.assign(n, Vec3::Zero());
   }
   power_.resize(n);
-  closed_.resize(n);
   const bool masked = exposed_ && exposed_->size() == n;
   const double half_rho_cd = 0.5 * water_.rho_w * water_.drag_coefficient;
   const double zw = water_.level;
   const bool book = history_.has_previous;
   const double dt = ctx.dt;
 
-  if (use_moments_ && moment_start_.size() != shapes_->body.size() + 1) build_moments();
-
   // The integrator's particle owners, not a dynamic schedule (core/particle_owners.hpp).
   for_each_owned(ctx.owners, n, kParallelMin, [&](std::size_t i) {
     Vec3 f_new = Vec3::Zero(), t_new = Vec3::Zero();
-    std::uint8_t closed = 0;
     if (state.is_free(i) && half_rho_cd > 0.0 && shapes_->aabb[i].lo.z() < zw) {
       const auto& world = shapes_->world[i];
       const bool fully = shapes_->aabb[i].hi.z() <= zw;
@@ -156,56 +93,16 @@ void Drag::accumulate(const ForceContext& ctx, ParticleState& state) {
       const Vec3& x = state.x[i];
       const Vec3& v = state.v[i];
       const Vec3& w = state.omega[i];
-      const FaceMoments* fm = use_moments_ ? moments_.data() + moment_start_[state.shape[i]] : nullptr;
-      Mat3 R;
-      bool have_R = false;
       // Point velocities v + omega × (r − x) only at the vertices of wet exposed faces (of an intact floe's cell,
       // the bottom face only).
       Poly face, wet, adv;
       for (int f = 0; f < world.num_faces(); ++f) {
         if (!(mask & (1u << f))) continue;
-        const Vec3& nf = world.normal(f);
-        if (fm && fm[f].area > 0.0) {
-          // u_n = a + g·(r − c) on the face, a = n·v + g·(c − x) at the area centroid c, g = n × omega (in the
-          // face's plane); the vertices lie within rho of c, so |g·(r − c)| <= |g| rho and their heights within
-          // rho sqrt(1 − n_z²) of c_z. Wholly wet and advancing everywhere: ∫ u² dA = A a² + gᵀ J g and
-          // ∫ u² (r − x) dA = (c − x) ∫ u² dA + 2 a J g + T(g, g), exactly; otherwise the polygon below.
-          const FaceMoments& M = fm[f];
-          if (!have_R) {
-            R = state.q[i].toRotationMatrix();
-            have_R = true;
-          }
-          const Vec3 cx = R * M.c;  // c − x
-          const double reach = M.rho * std::sqrt(std::max(0.0, 1.0 - nf.z() * nf.z()));
-          const double cz = x.z() + cx.z();
-          if (cz - reach >= zw) continue;  // dry
-          const Vec3 g = nf.cross(w);
-          const double a = nf.dot(v) + g.dot(cx);
-          const double spread = g.norm() * M.rho;
-          if (a + spread <= 0.0) continue;  // retreating everywhere
-          if (a - spread >= 0.0 && cz + reach < zw) {
-            const Vec3 gb = R.transpose() * g;
-            const double* J = M.J;
-            const double* T = M.T;
-            const Vec3 Jg(J[0] * gb.x() + J[1] * gb.y() + J[2] * gb.z(), J[1] * gb.x() + J[3] * gb.y() + J[4] * gb.z(),
-                          J[2] * gb.x() + J[4] * gb.y() + J[5] * gb.z());
-            const double xx = gb.x() * gb.x(), yy = gb.y() * gb.y(), zz = gb.z() * gb.z();
-            const double xy2 = 2.0 * gb.x() * gb.y(), xz2 = 2.0 * gb.x() * gb.z(), yz2 = 2.0 * gb.y() * gb.z();
-            const Vec3 Tgg(T[0] * xx + T[3] * yy + T[5] * zz + T[1] * xy2 + T[2] * xz2 + T[4] * yz2,
-                           T[1] * xx + T[6] * yy + T[8] * zz + T[3] * xy2 + T[4] * xz2 + T[7] * yz2,
-                           T[2] * xx + T[7] * yy + T[9] * zz + T[4] * xy2 + T[5] * xz2 + T[8] * yz2);
-            const double I0 = M.area * a * a + gb.dot(Jg);
-            const Vec3 I1 = I0 * cx + R * (2.0 * a * Jg + Tgg);
-            f_new += (-half_rho_cd * I0) * nf;
-            t_new += (-half_rho_cd) * I1.cross(nf);
-            ++closed;
-            continue;
-          }
-        }
         const int m = world.face_size(f);
         double zmin = m ? world.vertex(world.face_vertex(f, 0)).z() : 0.0;
         for (int k = 1; k < m; ++k) zmin = std::min(zmin, world.vertex(world.face_vertex(f, k)).z());
         if (zmin >= zw) continue;  // dry
+        const Vec3& nf = world.normal(f);
         face.n = m;
         double umax = 0.0, umin = 0.0;
         for (int k = 0; k < m; ++k) {
@@ -240,19 +137,13 @@ void Drag::accumulate(const ForceContext& ctx, ParticleState& state) {
     power_[i] = book ? -0.5 * ((history_.force[i] + f_new).dot(state.v[i]) +
                                (history_.torque[i] + t_new).dot(state.omega[i])) * dt
                      : 0.0;
-    closed_[i] = closed;
     history_.force[i] = f_new;
     history_.torque[i] = t_new;
     state.force[i] += f_new;
     state.torque[i] += t_new;
   });
   double sum = 0.0;
-  std::size_t closed = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    sum += power_[i];  // fixed order: deterministic
-    closed += closed_[i];
-  }
-  closed_form_faces_ = closed;
+  for (std::size_t i = 0; i < n; ++i) sum += power_[i];  // fixed order: deterministic
   history_.dissipated += sum;
   history_.has_previous = true;
 }

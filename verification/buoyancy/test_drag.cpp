@@ -22,7 +22,6 @@
 #include <cmath>
 
 #include "common/tolerance.hpp"
-#include "core/rng.hpp"
 #include "hydro/drag.hpp"
 #include "integrate/simulation.hpp"
 
@@ -86,64 +85,6 @@ TEST_CASE("drag closed forms: normal, oblique, half-wetted, spin", "[buoyancy][d
     REQUIRE(b.s.force[0].norm() <= verify::kAccumulated * M / a);
     REQUIRE((b.s.torque[0] - Vec3(0, 0, -M)).norm() <= verify::kAccumulated * M);
   }
-}
-
-TEST_CASE("drag: the closed form of wholly wet advancing faces equals the clipped-polygon integral", "[buoyancy][drag]") {
-  // Claim 6 (hydro/drag.hpp): a face wholly below the water and advancing everywhere is integrated from its
-  // body-frame area moments (A, centroid, J, T): u_n is linear on the face, so ∫ u² dA and ∫ u² (r − x) dA are
-  // exact polynomials in them. Reference: the same Drag with set_face_moments(false), every face through the
-  // clipped polygon and the fan rule (claims 1-3). Random hexagonal prisms (a floe cell's shape), random poses,
-  // velocities and spins, three depths (wholly submerged, the top face just wet, at the waterline): force and
-  // torque agree to 1e-12 relative (round-off of two exact formulas: |F| ~ 1-10^3, their sums differ by ~1e-15
-  // relative per term). Non-vacuous: the closed form must have been used on >= 10 % of all faces (measured 15 %:
-  // a third of the cells sit at the waterline and the spun ones advance only in part).
-  Rng rng(7);
-  std::size_t closed_total = 0, cases = 0;
-  for (int trial = 0; trial < 300; ++trial) {
-    std::vector<Vec2> poly;  // on a circle (convex), angles jittered: an irregular hexagon
-    const double r = 0.5 + 0.2 * rng.uniform(-1, 1);
-    for (int k = 0; k < 6; ++k) {
-      const double t = 2.0 * M_PI * (k + 0.3 * rng.uniform(-1, 1)) / 6.0;
-      poly.emplace_back(r * std::cos(t), 0.8 * r * std::sin(t));
-    }
-    const geometry::ConvexPolyhedron cell = geometry::ConvexPolyhedron::prism(poly, -0.05, 0.05);
-    const double depth = (trial % 3 == 0) ? -2.0 : (trial % 3 == 1) ? -0.08 : 0.0;
-    Eigen::Vector4d c(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
-    const Quat q = Quat(c[0], c[1], c[2], c[3]).normalized();
-    const Quat tilt = trial % 2 ? q : Quat(Eigen::AngleAxisd(0.05 * rng.uniform(-1, 1), Vec3::UnitX()));
-    Vec3 F[2], M[2];
-    std::size_t closed = 0;
-    for (int path = 0; path < 2; ++path) {
-      geometry::PosedShapes shapes;
-      shapes.body.push_back(cell);
-      ParticleState s;
-      s.add(Vec3(0.1, -0.2, depth), tilt, 1.0, Vec3::Ones(), 0, Motion::free);
-      shapes.update(s);
-      Rng vr(1000 + trial);
-      s.v[0] = Vec3(vr.uniform(-1, 1), vr.uniform(-1, 1), vr.uniform(-1, 1));
-      s.omega[0] = (trial % 4 == 0 ? 0.0 : 2.0) * Vec3(vr.uniform(-1, 1), vr.uniform(-1, 1), vr.uniform(-1, 1));
-      s.force[0].setZero();
-      s.torque[0].setZero();
-      hydro::WaterParams w;
-      w.enabled = true;
-      w.rho_w = kRho;
-      w.drag_coefficient = kCd;
-      hydro::Drag d(&shapes, w, nullptr);
-      d.set_face_moments(path == 0);
-      d.accumulate(ForceContext{0, 1e-3, 0}, s);
-      F[path] = s.force[0];
-      M[path] = s.torque[0];
-      if (path == 0) closed = d.closed_form_faces();
-      if (path == 1) CHECK(d.closed_form_faces() == 0);
-    }
-    const double scale = std::max(F[1].norm(), 1e-300);
-    CHECK((F[0] - F[1]).norm() <= 1e-12 * scale);
-    CHECK((M[0] - M[1]).norm() <= 1e-12 * std::max(M[1].norm(), 1e-3 * scale));
-    closed_total += closed;
-    cases += 8;  // faces a prism has; about half of them advance
-  }
-  INFO("closed-form faces: " << closed_total << " of " << cases << " faces");
-  CHECK(closed_total >= 0.1 * cases);  // 358 of 2400 faces measured (the spun, tilted, waterline cases use few)
 }
 
 TEST_CASE("terminal velocity of sinking and rising submerged cubes", "[buoyancy][drag]") {
