@@ -57,7 +57,7 @@ int run_bench(const std::vector<std::string>& argv) {
               << std::setw(12) << s.contact_us << "\n";
   std::cout << "coefficients [µs per step]: intact a = " << c.intact_us << ", rubble b = " << c.rubble_us
             << ", contact c = " << c.contact_us << ", kinematic d = " << c.kinematic_us
-            << ", mid-step damping e = " << c.midpoint_us << "\n";
+            << ", mid-step damping e = " << c.midpoint_us << ", per step s = " << c.step_us << "\n";
   for (const auto& w : cal.warnings) std::cerr << "ridgedem bench: warning: " << w << "\n";
   if (args.flag("--dry-run")) return kExitOk;
   io::store_cost_calibration(file, c);

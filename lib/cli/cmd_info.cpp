@@ -188,7 +188,8 @@ Cost measure_cost(const scene::CaseSpec& spec, scene::BuiltScene& built, double 
 std::string coefficients_text(const Coefficients& k) {
   std::ostringstream o;
   o << std::setprecision(3) << "a = " << k.c.intact_us << ", b = " << k.c.rubble_us << ", c = " << k.c.contact_us
-    << ", d = " << k.c.kinematic_us << ", e = " << k.c.midpoint_us << " µs per step at " << k.c.threads
+    << ", d = " << k.c.kinematic_us << ", e = " << k.c.midpoint_us << ", s = " << k.c.step_us << " µs per step at "
+    << k.c.threads
     << " threads, ";
   if (k.source == "file") o << "from " << k.path << " (" << k.c.machine << ", " << k.c.date << ")";
   else o << "calibrated in-process in " << std::setprecision(2) << k.c.seconds << " s (" << k.note << ")";
@@ -245,6 +246,7 @@ void print_json(const std::string& path, const std::vector<std::string>& overrid
             << ", \"cost_contact_us\": " << json_number(c.k.c.contact_us)
             << ", \"cost_kinematic_us\": " << json_number(c.k.c.kinematic_us)
             << ", \"cost_midpoint_us\": " << json_number(c.k.c.midpoint_us)
+            << ", \"cost_step_us\": " << json_number(c.k.c.step_us)
             << ", \"cost_threads\": " << c.k.c.threads
             << ", \"cost_source\": " << json_string(c.k.source)
             << ", \"cost_file\": " << json_string(c.k.path)
@@ -402,9 +404,10 @@ CommandRegistrar reg{Command{"info", "show build facts; with a case: the resolve
                              "           (predicted), cost_core_seconds (wall_seconds x threads), particle_steps_intact,\n"
                              "           particle_steps_rubble, contact_steps, particle_steps_kinematic, far_field(_distance),\n"
                              "           wall_seconds_steps/_setup/_estimates, cost_intact_us, cost_rubble_us,\n"
-                             "           cost_contact_us, cost_kinematic_us, cost_midpoint_us, cost_threads,\n"
-                             "           cost_source (file or in-process), cost_file, cost_date, timed_steps_wall_seconds (the first steps extrapolated,\n"
-                             "           set-up included: the former estimate) and ledger_closure\n\n"
+                             "           cost_contact_us, cost_kinematic_us, cost_midpoint_us, cost_step_us, cost_threads,\n"
+                             "           cost_source (file or in-process), cost_file, cost_date, timed_steps_wall_seconds\n"
+                             "           (the first steps extrapolated, set-up included: the former estimate) and\n"
+                             "           ledger_closure\n\n"
                              "The wall time is predicted from particle-steps by kind (intact, rubble, contact,\n"
                              "kinematic; cases/README.md, Cost of a run) and this machine's per-kind costs at the current thread\n"
                              "count: the entry of the calibration file (`ridgedem bench --calibrate`) made by this\n"

@@ -111,10 +111,11 @@ std::vector<CostCalibration> read_cost_calibrations(const std::string& path) {
     c.kinematic_us = coefficient(t, i, "kinematic_us", path);
     if (t.get("seconds")) c.seconds = coefficient(t, i, "seconds", path);
     if (t.get("midpoint_us")) c.midpoint_us = coefficient(t, i, "midpoint_us", path);
+    if (t.get("step_us")) c.step_us = coefficient(t, i, "step_us", path);
     for (const auto& [k, v] : t) {
       const std::string name(k.str());
       bool known = name == "machine" || name == "threads" || name == "date" || name == "commit" || name == "seconds" ||
-                   name == "midpoint_us";
+                   name == "midpoint_us" || name == "step_us";
       for (const char* ck : kCoefficientKeys) known = known || name == ck;
       if (!known)
         throw InputError(key_path(i, name.c_str()), render(&v), "unknown key in the cost calibration file " + path);
@@ -151,7 +152,7 @@ void store_cost_calibration(const std::string& path, const CostCalibration& c) {
         << "\ndate = " << quoted(e.date) << "\ncommit = " << quoted(e.commit)
         << "\nintact_us = " << number_text(e.intact_us) << "\nrubble_us = " << number_text(e.rubble_us)
         << "\ncontact_us = " << number_text(e.contact_us) << "\nkinematic_us = " << number_text(e.kinematic_us)
-        << "\nmidpoint_us = " << number_text(e.midpoint_us)
+        << "\nmidpoint_us = " << number_text(e.midpoint_us) << "\nstep_us = " << number_text(e.step_us)
         << "\nseconds = " << number_text(e.seconds) << "\n";
     if (!f) throw Error("cannot write the cost calibration file " + tmp);
   }

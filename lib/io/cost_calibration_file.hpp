@@ -6,7 +6,8 @@
 //   intact_us (a, per intact floe particle), rubble_us (b, per floe particle that lost a beam, or a loose body),
 //   contact_us (c, per force-carrying contact), kinematic_us (d, per kinematic or fixed body), and midpoint_us (e,
 //   per intact or rubble particle, added for runs with run.damping_velocity = "midpoint": the damping solve of
-//   lib/MODEL.md §6.5; optional on reading, 0 in files of builds before it).
+//   lib/MODEL.md §6.5), and step_us (s, per step whatever the size: starting the threads of every parallel loop,
+//   the serial sums); e and s are optional on reading, 0 in files of builds before them.
 #pragma once
 #include <optional>
 #include <string>
@@ -24,6 +25,7 @@ struct CostCalibration {
   double contact_us = 0.0;   ///< c [µs per contact-step]
   double kinematic_us = 0.0; ///< d [µs per particle-step]
   double midpoint_us = 0.0;  ///< e [µs per intact or rubble particle-step] with mid-step damping
+  double step_us = 0.0;      ///< s [µs per step], independent of the scene's size
   double seconds = 0.0;      ///< wall time the calibration took [s]
 };
 

@@ -111,21 +111,29 @@ double clamped(double x, const std::string& what, std::vector<std::string>& warn
 Calibration calibrate_cost(double seconds, const std::string& rubble_state) {
   const auto t0 = Clock::now();
   Calibration cal;
+  // The kinematic floe at two sizes: the per-step constant s (thread start-up of every parallel loop, serial
+  // sums) and d per kinematic body from the two (the larger has 4x the cells).
   const CalibrationScene k = time_scene("kinematic", seconds);
+  CalibrationScene k4 = time_scene("kinematic", seconds, {"floe.length=6.0", "floe.width=3.0"});
+  k4.name = "kinematic-4x";
   const CalibrationScene i = time_scene("intact", seconds);
   const CalibrationScene r = rubble_state.empty() ? time_scene("rubble", seconds) : time_checkpoint(rubble_state, seconds);
   io::CostCalibration& c = cal.coefficients;
-  c.kinematic_us = k.counts.kinematic > 0
-                       ? clamped((k.step_us - k.beams_us - k.contact_us) / k.counts.kinematic, "kinematic_us", cal.warnings)
-                       : 0.0;
+  const double k1 = k.step_us - k.beams_us - k.contact_us, k2 = k4.step_us - k4.beams_us - k4.contact_us;
+  if (k4.counts.kinematic > k.counts.kinematic) {
+    c.kinematic_us = clamped((k2 - k1) / (k4.counts.kinematic - k.counts.kinematic), "kinematic_us", cal.warnings);
+    c.step_us = clamped(k1 - c.kinematic_us * k.counts.kinematic, "step_us", cal.warnings);
+  } else if (k.counts.kinematic > 0) {
+    c.kinematic_us = clamped(k1 / k.counts.kinematic, "kinematic_us", cal.warnings);
+  }
   if (r.counts.contacts > 0) c.contact_us = r.contact_us / r.counts.contacts;
   else cal.warnings.push_back("the rubble scene had no contacts: contact_us = 0");
   if (i.counts.intact > 0)
-    c.intact_us = clamped((i.step_us - c.kinematic_us * i.counts.kinematic - c.contact_us * i.counts.contacts -
+    c.intact_us = clamped((i.step_us - c.step_us - c.kinematic_us * i.counts.kinematic - c.contact_us * i.counts.contacts -
                            c.rubble_us * i.counts.rubble) / i.counts.intact,
                           "intact_us", cal.warnings);
   if (r.counts.rubble > 0)
-    c.rubble_us = clamped((r.step_us - c.intact_us * r.counts.intact - c.contact_us * r.counts.contacts -
+    c.rubble_us = clamped((r.step_us - c.step_us - c.intact_us * r.counts.intact - c.contact_us * r.counts.contacts -
                            c.kinematic_us * r.counts.kinematic) / r.counts.rubble,
                           "rubble_us", cal.warnings);
   else cal.warnings.push_back("the rubble scene has no rubble: rubble_us = intact_us"), c.rubble_us = c.intact_us;
@@ -139,7 +147,7 @@ Calibration calibrate_cost(double seconds, const std::string& rubble_state) {
   c.threads = omp_get_max_threads();
   c.date = utc_now();
   c.commit = build_info::commit();
-  cal.scenes = {k, i, r, m};
+  cal.scenes = {k, k4, i, r, m};
   c.seconds = since(t0);
   return cal;
 }

@@ -1,6 +1,6 @@
 // ridgedem/run/cost_model.hpp — a run's wall time from its particle-steps by kind (run/particle_steps.hpp) and
 // the machine's per-kind costs (io/cost_calibration_file.hpp, run/cost_calibration.hpp):
-//   wall = setup + Σ_steps (a N_intact + b N_rubble + c N_contacts + d N_kinematic [+ e (N_intact + N_rubble)]) +
+//   wall = setup + Σ_steps (s + a N_intact + b N_rubble + c N_contacts + d N_kinematic [+ e (N_intact + N_rubble)]) +
 //          estimates, the e term for runs with mid-step damping (run.damping_velocity = "midpoint"),
 // with setup the measured scene build and Simulation construction (its stable-step estimate), and estimates the
 // stable-step re-estimates of the run (one per run.stable_step_interval of simulated time, each costing the

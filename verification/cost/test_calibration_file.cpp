@@ -40,6 +40,7 @@ io::CostCalibration entry(const std::string& machine, int threads, double a) {
   c.contact_us = 0.123456789;
   c.kinematic_us = 0.05;
   c.midpoint_us = 0.07;
+  c.step_us = 12.5;
   c.seconds = 4.5;
   return c;
 }
@@ -84,6 +85,7 @@ TEST_CASE("the calibration file round trip", "[cost]") {
   CHECK(a2->contact_us == Approx(0.123456789).epsilon(1e-5));
   CHECK(a2->kinematic_us == Approx(0.05).epsilon(1e-5));
   CHECK(a2->midpoint_us == Approx(0.07).epsilon(1e-5));
+  CHECK(a2->step_us == Approx(12.5).epsilon(1e-5));
   CHECK(a2->date == "2026-12-21T23:00:00Z");
   CHECK(a2->commit == "abc1234");
   CHECK(a2->seconds == Approx(4.5));
@@ -103,6 +105,7 @@ TEST_CASE("a malformed calibration file names the key", "[cost]") {
   write(path, kGood);
   CHECK(key_of_error(path) == "(no error)");
   CHECK(io::read_cost_calibrations(path).front().midpoint_us == 0.0);  // optional: files of builds before it
+  CHECK(io::read_cost_calibrations(path).front().step_us == 0.0);
   write(path, std::string(kGood) + "midpoint_us = -1.0\n");
   CHECK(key_of_error(path) == "calibration[0].midpoint_us");
   std::string missing = std::string(kGood) + "\n" + kGood;
