@@ -539,7 +539,7 @@ void Simulation::midpoint_damping() {
   double rz = sum_parts();
   for (int k = 0; k < params_.damping_iterations && rz > 0.0; ++k) {
     damping_product(cg_pv_, cg_pw_, cg_lpf_, cg_lpm_);
-    // A p = M p - h L(p); kept in (r's scratch is updated below) cg_z as A p.
+    // A p = M p - h L(p), kept in cg_z (the residual update below reads it before z is overwritten).
     each([&](std::size_t i) {
       if (s.is_free(i)) {
         const Mat3 R = s.q[i].toRotationMatrix();
