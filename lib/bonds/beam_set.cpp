@@ -174,17 +174,7 @@ void BeamSet::accumulate(const ForceContext& ctx, ParticleState& s) {
       const NaturalForces fk = scaled_sum(fd, NaturalForces{}, keep);
       damp_[b] += 0.5 * ctx.dt * (dot(fk, r) + dot(fd_prev_[b], r));
       fd_prev_[b] = fk;
-      if (midpoint_) {
-        DampingSlot& d = dslot_[b];
-        d.e1 = k.E.col(0);
-        d.e2 = k.E.col(1);
-        d.e3 = k.E.col(2);
-        d.il = k.il;
-        const double c[6] = {bm.beta[0] * bm.k_ax, bm.beta[1] * bm.k_t,  bm.beta[2] * bm.k2_d,
-                             bm.beta[2] * bm.k2_o, bm.beta[3] * bm.k3_d, bm.beta[3] * bm.k3_o};
-        for (int g = 0; g < 6; ++g) d.c[g] = keep * c[g];
-        dlive_[b] = 1;
-      }
+      if (midpoint_) keep_damping_slot(b, v3(k.E.col(0)), v3(k.E.col(1)), v3(k.E.col(2)), k.il, keep);
     } else {
       fd_prev_[b] = NaturalForces{};
     }
@@ -252,18 +242,8 @@ void BeamSet::accumulate(const ForceContext& ctx, ParticleState& s) {
         if (f[t] == 2) continue;
         damp_[b0 + t] += work[t];
         fd_prev_[b0 + t] = natural_forces(fk, t);
-        if (midpoint_) {
-          const Beam& bm = beams_[b0 + t];
-          DampingSlot& d = dslot_[b0 + t];
-          d.e1 = vec3(k.e1, t);
-          d.e2 = vec3(k.e2, t);
-          d.e3 = vec3(k.e3, t);
-          d.il = k.il[t];
-          const double c[6] = {bm.beta[0] * bm.k_ax, bm.beta[1] * bm.k_t,  bm.beta[2] * bm.k2_d,
-                               bm.beta[2] * bm.k2_o, bm.beta[3] * bm.k3_d, bm.beta[3] * bm.k3_o};
-          for (int g = 0; g < 6; ++g) d.c[g] = keep[t] * c[g];
-          dlive_[b0 + t] = 1;
-        }
+        if (midpoint_)
+          keep_damping_slot(b0 + t, v3(vec3(k.e1, t)), v3(vec3(k.e2, t)), v3(vec3(k.e3, t)), k.il[t], keep[t]);
       }
     } else {
       for (int t = 0; t < 2; ++t)
@@ -335,19 +315,11 @@ void BeamSet::accumulate(const ForceContext& ctx, ParticleState& s) {
   for_each_owned(ctx.owners, static_cast<std::size_t>(np), static_cast<std::size_t>(kParallelMin), [&](std::size_t p) {
     Vec3 f = Vec3::Zero(), m = Vec3::Zero();
     std::uint8_t touch = 0;
-    for (std::int32_t e = inc_off_[p]; e < inc_off_[p + 1]; ++e) {
-      const std::int32_t code = inc_[e];
-      if (frozen_[code >> 1]) continue;  // zero loads (a frozen beam)
-      if (mid) touch |= dlive_[code >> 1];
-      const EndLoads& L = loads_[code >> 1];
-      if (code & 1) {
-        f += L.f2;
-        m += L.m2;
-      } else {
-        f += L.f1;
-        m += L.m1;
-      }
-    }
+    gather_ends(loads_, static_cast<std::int32_t>(p), [&](std::int32_t b) {
+      if (frozen_[b]) return true;  // zero loads (a frozen beam)
+      if (mid) touch |= dlive_[b];
+      return false;
+    }, f, m);
     s.force[p] += f;
     s.torque[p] += m;
     if (mid) dtouch_[p] = touch;
@@ -384,30 +356,45 @@ void BeamSet::accumulate(const ForceContext& ctx, ParticleState& s) {
   }
 }
 
+void BeamSet::keep_damping_slot(std::int64_t b, const lanes::V3<double>& e1, const lanes::V3<double>& e2,
+                                const lanes::V3<double>& e3, double il, double keep) {
+  const Beam& bm = beams_[b];
+  DampingSlot& d = dslot_[b];
+  d.e1 = e1;
+  d.e2 = e2;
+  d.e3 = e3;
+  d.il = il;
+  const double c[6] = {bm.beta[0] * bm.k_ax, bm.beta[1] * bm.k_t,  bm.beta[2] * bm.k2_d,
+                       bm.beta[2] * bm.k2_o, bm.beta[3] * bm.k3_d, bm.beta[3] * bm.k3_o};
+  for (int g = 0; g < 6; ++g) d.c[g] = keep * c[g];
+  dlive_[b] = 1;
+}
+
 void BeamSet::add_damping_product(const ForceContext& ctx, const std::vector<Vec3>& du, const std::vector<Vec3>& dw,
                                   std::vector<Vec3>& f, std::vector<Vec3>& m) {
   if (!midpoint_) return;
   const std::int64_t n = static_cast<std::int64_t>(beams_.size());
-  // The damping loads of one beam for the velocity field (du, dw): the rates of lanes::rates, the forces of
-  // lanes::damping scaled by (1 - D), the loads of lanes::end_loads, in the triad of the last evaluation.
+  // The damping loads of one beam for the velocity field (du, dw), in the triad of the last evaluation: the rates
+  // of lanes::rates, lanes::damping's forces with (1 - D) beta_g K_g taken from the slot, lanes::end_loads.
   auto product = [&](std::int64_t b) {
     const DampingSlot& d = dslot_[b];
     const auto& e = ends_[b];
-    const Vec3 dv = du[e[1]] - du[e[0]];
-    const Vec3 w1 = dw[e[0]], w2 = dw[e[1]];
-    const double c2 = -d.e3.dot(dv) * d.il, c3 = d.e2.dot(dv) * d.il;
-    const double rN = d.e1.dot(dv), rT = d.e1.dot(w2 - w1);
-    const double r21 = d.e2.dot(w1) - c2, r22 = d.e2.dot(w2) - c2;
-    const double r31 = d.e3.dot(w1) - c3, r32 = d.e3.dot(w2) - c3;
-    const double N = d.c[0] * rN, T = d.c[1] * rT;
-    const double M21 = d.c[2] * r21 + d.c[3] * r22, M22 = d.c[3] * r21 + d.c[2] * r22;
-    const double M31 = d.c[4] * r31 + d.c[5] * r32, M32 = d.c[5] * r31 + d.c[4] * r32;
-    const double a = (M31 + M32) * d.il, bb = (M21 + M22) * d.il;
+    const lanes::Nat<double> r =
+        lanes::rates(d.e1, d.e2, d.e3, d.il, v3(du[e[0]]), v3(dw[e[0]]), v3(du[e[1]]), v3(dw[e[1]]));
+    const double* c = d.c;
+    const lanes::Nat<double> fd{c[0] * r.N,
+                                c[1] * r.T,
+                                c[2] * r.M21 + c[3] * r.M22,
+                                c[3] * r.M21 + c[2] * r.M22,
+                                c[4] * r.M31 + c[5] * r.M32,
+                                c[5] * r.M31 + c[4] * r.M32};
+    lanes::V3<double> f1, m1, f2, m2;
+    lanes::end_loads(d.e1, d.e2, d.e3, d.il, fd, f1, m1, f2, m2);
     EndLoads& L = dloads_[b];
-    L.f1 = N * d.e1 - a * d.e2 + bb * d.e3;
-    L.f2 = -L.f1;
-    L.m1 = T * d.e1 - M21 * d.e2 - M31 * d.e3;
-    L.m2 = -T * d.e1 - M22 * d.e2 - M32 * d.e3;
+    L.f1 = vec3(f1, 0);
+    L.m1 = vec3(m1, 0);
+    L.f2 = vec3(f2, 0);
+    L.m2 = vec3(m2, 0);
   };
   const std::int64_t npairs = (n + 1) / 2;
   const std::size_t pairs_min = static_cast<std::size_t>(kParallelMin + 1) / 2;
@@ -423,18 +410,7 @@ void BeamSet::add_damping_product(const ForceContext& ctx, const std::vector<Vec
   for_each_owned(none, dparticles_.size(), static_cast<std::size_t>(kParallelMin), [&](std::size_t k) {
     const std::int32_t p = dparticles_[k];
     Vec3 fs = Vec3::Zero(), ms = Vec3::Zero();
-    for (std::int32_t e = inc_off_[p]; e < inc_off_[p + 1]; ++e) {
-      const std::int32_t code = inc_[e];
-      if (!dlive_[code >> 1]) continue;
-      const EndLoads& L = dloads_[code >> 1];
-      if (code & 1) {
-        fs += L.f2;
-        ms += L.m2;
-      } else {
-        fs += L.f1;
-        ms += L.m1;
-      }
-    }
+    gather_ends(dloads_, p, [&](std::int32_t b) { return !dlive_[b]; }, fs, ms);
     f[p] += fs;
     m[p] += ms;
   });

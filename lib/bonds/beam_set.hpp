@@ -124,10 +124,29 @@ class BeamSet final : public ForceTerm {
   /// element triad and 1/l of the last evaluation and (1 - D) beta_g K_g per natural quantity (N, T, then the 2x2
   /// bending blocks as diagonal, off-diagonal: about e2, about e3).
   struct DampingSlot {
-    Vec3 e1, e2, e3;
+    lanes::V3<double> e1{}, e2{}, e3{};
     double il = 0.0;
     double c[6] = {0, 0, 0, 0, 0, 0};
   };
+  /// Fills beam b's DampingSlot from its triad, 1/l and 1 - D (one() and two() of accumulate()).
+  void keep_damping_slot(std::int64_t b, const lanes::V3<double>& e1, const lanes::V3<double>& e2,
+                         const lanes::V3<double>& e3, double il, double keep);
+  /// Sum of the per-beam loads[b] over particle p's beams, ascending, skipping the beams `skip` names.
+  template <class Skip>
+  void gather_ends(const std::vector<EndLoads>& loads, std::int32_t p, Skip skip, Vec3& f, Vec3& m) const {
+    for (std::int32_t e = inc_off_[p]; e < inc_off_[p + 1]; ++e) {
+      const std::int32_t code = inc_[e];
+      if (skip(code >> 1)) continue;
+      const EndLoads& L = loads[code >> 1];
+      if (code & 1) {
+        f += L.f2;
+        m += L.m2;
+      } else {
+        f += L.f1;
+        m += L.m1;
+      }
+    }
+  }
   std::vector<DampingSlot> dslot_;
   std::vector<std::uint8_t> dlive_;  ///< 1: dslot_ holds the beam's damping of the last evaluation
   std::vector<EndLoads> dloads_;     ///< per-beam loads of the last add_damping_product()

@@ -189,8 +189,7 @@ std::string coefficients_text(const Coefficients& k) {
   std::ostringstream o;
   o << std::setprecision(3) << "a = " << k.c.intact_us << ", b = " << k.c.rubble_us << ", c = " << k.c.contact_us
     << ", d = " << k.c.kinematic_us << ", e = " << k.c.midpoint_us << ", s = " << k.c.step_us << " µs per step at "
-    << k.c.threads
-    << " threads, ";
+    << k.c.threads << " threads, ";
   if (k.source == "file") o << "from " << k.path << " (" << k.c.machine << ", " << k.c.date << ")";
   else o << "calibrated in-process in " << std::setprecision(2) << k.c.seconds << " s (" << k.note << ")";
   return o.str();

@@ -12,7 +12,9 @@
 //   q^{n+1} = exp(½ dt omega^{n+½}) ⊗ q^n  (unit quaternion of the rotation vector dt omega^{n+½}), renormalised;
 // kinematic particles move with their prescribed v, omega (the same exp-map update), fixed ones not at all;
 // then it re-poses the shapes and evaluates F^{n+1} (zero, gravity m g on free particles, then the terms in
-// order: buoyancy, drag (if water.enabled), then System::terms). Second order in dt for translation and for
+// order: buoyancy, drag (if water.enabled), then System::terms), and where a term's midpoint_damping() is true
+// corrects its damping in F^{n+1} from the lagged to the mid-step velocity (midpoint_damping(), MODEL.md §6.5;
+// F^0 is not corrected: it is evaluated with the whole-step v^0). Second order in dt for translation and for
 // torque-free rotation of an asymmetric body (verification/dynamics measures the order).
 //
 // Energies (ledger()) are at the current whole step t^n, from velocities synchronised to it:
