@@ -181,7 +181,7 @@ Cost measure_cost(const scene::CaseSpec& spec, scene::BuiltScene& built, double 
   c.k = coefficients(o.calibration);
   const bool midpoint = ix.beams && ix.beams->midpoint_damping();
   c.wall = run::predict_wall_time(c.ps, c.k.c, built.dt, c.build_s + c.construct_s, c.construct_s,
-                                  spec.run.stable_step_interval, midpoint);
+                                  spec.run.stable_step_interval, sim.system().state.size(), midpoint);
   return c;
 }
 

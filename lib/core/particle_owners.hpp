@@ -73,6 +73,11 @@ class ParticleOwners {
   std::uint64_t generation_ = 0;
 };
 
+/// The particle count below which the per-particle loops of a step (integrator, posing, buoyancy, drag) run
+/// serially: there the thread start-up costs more than the work (and on an oversubscribed machine far more). The
+/// cost model of `ridgedem info` books its per-step constant s only at or above it (run/cost_model.cpp).
+inline constexpr std::size_t kParallelMinParticles = 256;
+
 /// Calls f(i) for every particle i in [0, n): serially below `min_parallel` particles, else in parallel, thread t
 /// taking its free run and then its other run of `owners` (an even split of the ids when `owners` do not fit n
 /// particles and the team). f must not throw.

@@ -8,9 +8,7 @@
 
 namespace ridgedem::hydro {
 
-/// Below this many particles the loops run serially: thread start-up costs more than the work (and on an
-/// oversubscribed machine far more).
-constexpr std::size_t kParallelMin = 256;
+constexpr std::size_t kParallelMin = kParallelMinParticles;  // core/particle_owners.hpp
 
 Buoyancy::Buoyancy(const geometry::PosedShapes* shapes, const ParticleState* state, const WaterParams& water,
                    double g)

@@ -9,9 +9,7 @@
 
 namespace ridgedem::hydro {
 
-/// Below this many particles the loops run serially: thread start-up costs more than the work (and on an
-/// oversubscribed machine far more).
-constexpr std::size_t kParallelMin = 256;
+constexpr std::size_t kParallelMin = kParallelMinParticles;  // core/particle_owners.hpp
 
 namespace {
 
@@ -72,7 +70,8 @@ Drag::Drag(const geometry::PosedShapes* shapes, const WaterParams& water, const 
 
 void Drag::accumulate(const ForceContext& ctx, ParticleState& state) {
   const std::size_t n = state.size();
-  if (history_.force.size() != n) {
+  const bool resized = history_.force.size() != n;
+  if (resized) {
     history_.force.assign(n, Vec3::Zero());
     history_.torque.assign(n, Vec3::Zero());
   }
@@ -82,11 +81,19 @@ void Drag::accumulate(const ForceContext& ctx, ParticleState& state) {
   const double zw = water_.level;
   const bool book = history_.has_previous;
   const double dt = ctx.dt;
+  // Held between evaluations (water.drag_interval): on the held steps each particle keeps the force and torque of
+  // the last evaluation, booked against its displacement as any drag force (the trapezoid of two equal forces).
+  const bool evaluate = !book || resized || water_.drag_interval <= 1 || ctx.step % water_.drag_interval == 0;
 
   // The integrator's particle owners, not a dynamic schedule (core/particle_owners.hpp).
   for_each_owned(ctx.owners, n, kParallelMin, [&](std::size_t i) {
     Vec3 f_new = Vec3::Zero(), t_new = Vec3::Zero();
-    if (state.is_free(i) && half_rho_cd > 0.0 && shapes_->aabb[i].lo.z() < zw) {
+    if (!evaluate) {
+      if (state.is_free(i)) {
+        f_new = history_.force[i];
+        t_new = history_.torque[i];
+      }
+    } else if (state.is_free(i) && half_rho_cd > 0.0 && shapes_->aabb[i].lo.z() < zw) {
       const auto& world = shapes_->world[i];
       const bool fully = shapes_->aabb[i].hi.z() <= zw;
       const std::uint32_t mask = masked ? (*exposed_)[i] : 0xFFFFFFFFu;

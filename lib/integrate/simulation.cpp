@@ -11,9 +11,7 @@
 
 namespace ridgedem::integrate {
 
-/// Below this many particles the loops run serially: thread start-up costs more than the work (and on an
-/// oversubscribed machine far more).
-constexpr std::size_t kParallelMin = 256;
+constexpr std::size_t kParallelMin = kParallelMinParticles;  // core/particle_owners.hpp
 
 namespace {
 
@@ -255,6 +253,8 @@ void Simulation::init(const SimulationParams& params, const SimulationCheckpoint
     if (!(water.rho_w > 0.0)) throw InputError("water.rho_w", num(water.rho_w), "must be positive");
     if (!(water.drag_coefficient >= 0.0))
       throw InputError("water.drag_coefficient", num(water.drag_coefficient), "must be non-negative");
+    if (water.drag_interval < 1)
+      throw InputError("water.drag_interval", std::to_string(water.drag_interval), "must be >= 1");
   }
   if (params.damping_iterations < 1)
     throw InputError("run.damping_iterations", std::to_string(params.damping_iterations), "must be >= 1");

@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "core/particle_owners.hpp"
+
 namespace ridgedem::run {
 
 double step_cost_us(const io::CostCalibration& c, const KindCounts& k, bool midpoint) {
@@ -11,9 +13,10 @@ double step_cost_us(const io::CostCalibration& c, const KindCounts& k, bool midp
 }
 
 WallTime predict_wall_time(const ParticleSteps& ps, const io::CostCalibration& c, double dt, double setup_s,
-                           double estimate_s, double estimate_interval, bool midpoint) {
+                           double estimate_s, double estimate_interval, std::size_t bodies, bool midpoint) {
   WallTime w;
-  w.steps_s = 1e-6 * (step_cost_us(c, ps.total, midpoint) + c.step_us * ps.steps);
+  const double per_step = bodies >= kParallelMinParticles ? c.step_us : 0.0;  // serial loops start no threads
+  w.steps_s = 1e-6 * (step_cost_us(c, ps.total, midpoint) + per_step * ps.steps);
   w.setup_s = setup_s;
   const double duration = ps.steps * dt;
   if (estimate_interval > 0.0 && std::isfinite(duration)) w.estimates = std::floor(duration / estimate_interval);

@@ -35,14 +35,16 @@ using Clock = std::chrono::steady_clock;
 /// scene or the state; run.dt (and run.dt_safety for dt = "auto") change the step from the restart on
 /// (Simulation::change_step, lib/MODEL.md §6), run.allow_unstable and run.ledger_tolerance the tests applied to it,
 /// output.xdmf / output.vertices only the final write; run.damping_velocity and run.damping_iterations how the
-/// damping forces are evaluated from the restart on (lib/MODEL.md §6.5: F^n is kept as the checkpoint holds it).
+/// damping forces are evaluated from the restart on (lib/MODEL.md §6.5: F^n is kept as the checkpoint holds it),
+/// water.drag_interval how often the drag is evaluated from the restart on (§5: the held force is the history's).
 const std::vector<std::string> kResumeMutable = {
     "run.duration", "run.threads", "run.dt", "run.dt_safety", "run.allow_unstable", "run.ledger_tolerance",
-    "run.damping_velocity", "run.damping_iterations", "output.checkpoint_every", "output.checkpoint_wall_interval",
-    "output.checkpoint_file", "output.xdmf", "output.vertices"};
+    "run.damping_velocity", "run.damping_iterations", "water.drag_interval", "output.checkpoint_every",
+    "output.checkpoint_wall_interval", "output.checkpoint_file", "output.xdmf", "output.vertices"};
 const char* const kResumeMutableText =
     "only run.duration, run.threads, run.dt, run.dt_safety, run.allow_unstable, run.ledger_tolerance, "
-    "run.damping_velocity, run.damping_iterations, output.checkpoint_*, output.xdmf and output.vertices";
+    "run.damping_velocity, run.damping_iterations, water.drag_interval, output.checkpoint_*, output.xdmf and "
+    "output.vertices";
 
 bool sets_key(const std::vector<std::string>& overrides, const std::string& key) {
   for (const std::string& o : overrides)

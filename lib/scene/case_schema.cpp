@@ -655,6 +655,13 @@ void water_keys(std::vector<KeyDef>& k) {
     k.push_back(number("water", "level", 0.0, "m", kLength, "height of the still-water surface"));
     KeyDef cd = number("water", "drag_coefficient", 1.0, "", kNone, "quadratic drag coefficient C_d [P Table 2]");
     k.push_back(nonneg(cd));
+    KeyDef di = typed(ValueType::integer, "water", "drag_interval", std::int64_t{hydro::WaterParams{}.drag_interval},
+                      "steps between evaluations of the drag, held in between (a zero-order hold of a force that "
+                      "changes on the time scale of the body's motion, not of the step; MODEL.md §5); 1 = every "
+                      "step");
+    di.min = 1;
+    di.max = 100;
+    k.push_back(unscaled(di));
   }
 }
 

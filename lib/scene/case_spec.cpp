@@ -117,6 +117,7 @@ CaseSpec case_spec_from_values(CaseValues values, std::string base_dir, std::str
   c.water.density = v.number("water", "density");
   c.water.level = v.number("water", "level");
   c.water.drag_coefficient = v.number("water", "drag_coefficient");
+  c.water.drag_interval = static_cast<int>(v.integer("water", "drag_interval"));
 
   c.gravity.g = v.number("gravity", "g");
   c.gravity.direction = unit_or_throw(to_vec3(v.vector("gravity", "direction")), "gravity.direction");

@@ -40,6 +40,7 @@ struct WaterSpec {
   double density = 0.0;             ///< [kg m^-3]
   double level = 0.0;               ///< [m]
   double drag_coefficient = 0.0;
+  int drag_interval = 1;            ///< [steps]
 };
 
 struct GravitySpec {

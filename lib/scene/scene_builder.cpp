@@ -99,6 +99,7 @@ BuiltScene build_scene(const CaseSpec& spec) {
   sys.environment.water.rho_w = spec.water.density;
   sys.environment.water.level = spec.water.level;
   sys.environment.water.drag_coefficient = spec.water.drag_coefficient;
+  sys.environment.water.drag_interval = spec.water.drag_interval;
 
   for (std::size_t i = 0; i < spec.bodies.size(); ++i) {
     const BodySpec& b = spec.bodies[i];

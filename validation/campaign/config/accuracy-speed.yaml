@@ -338,3 +338,34 @@ runs:
   midhalf-s29: {set: midhalf, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 29, set_opts: ["run.damping_velocity=midpoint", "run.dt_safety=0.4"], fidelity: paper, delta_end: 1.6}
   mid-s30: {set: mid, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 30, set_opts: ["run.damping_velocity=midpoint"], fidelity: paper, delta_end: 1.6}
   midhalf-s30: {set: midhalf, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 30, set_opts: ["run.damping_velocity=midpoint", "run.dt_safety=0.4"], fidelity: paper, delta_end: 1.6}
+  # the drag held over 8 steps (water.drag_interval, lib/MODEL.md §5) on top of mid: seeds 1-30
+  midhold-s1: {set: midhold, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 1, set_opts: ["run.damping_velocity=midpoint", "water.drag_interval=8"], fidelity: paper, delta_end: 1.6}
+  midhold-s2: {set: midhold, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 2, set_opts: ["run.damping_velocity=midpoint", "water.drag_interval=8"], fidelity: paper, delta_end: 1.6}
+  midhold-s3: {set: midhold, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 3, set_opts: ["run.damping_velocity=midpoint", "water.drag_interval=8"], fidelity: paper, delta_end: 1.6}
+  midhold-s4: {set: midhold, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 4, set_opts: ["run.damping_velocity=midpoint", "water.drag_interval=8"], fidelity: paper, delta_end: 1.6}
+  midhold-s5: {set: midhold, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 5, set_opts: ["run.damping_velocity=midpoint", "water.drag_interval=8"], fidelity: paper, delta_end: 1.6}
+  midhold-s6: {set: midhold, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 6, set_opts: ["run.damping_velocity=midpoint", "water.drag_interval=8"], fidelity: paper, delta_end: 1.6}
+  midhold-s7: {set: midhold, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 7, set_opts: ["run.damping_velocity=midpoint", "water.drag_interval=8"], fidelity: paper, delta_end: 1.6}
+  midhold-s8: {set: midhold, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 8, set_opts: ["run.damping_velocity=midpoint", "water.drag_interval=8"], fidelity: paper, delta_end: 1.6}
+  midhold-s9: {set: midhold, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 9, set_opts: ["run.damping_velocity=midpoint", "water.drag_interval=8"], fidelity: paper, delta_end: 1.6}
+  midhold-s10: {set: midhold, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 10, set_opts: ["run.damping_velocity=midpoint", "water.drag_interval=8"], fidelity: paper, delta_end: 1.6}
+  midhold-s11: {set: midhold, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 11, set_opts: ["run.damping_velocity=midpoint", "water.drag_interval=8"], fidelity: paper, delta_end: 1.6}
+  midhold-s12: {set: midhold, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 12, set_opts: ["run.damping_velocity=midpoint", "water.drag_interval=8"], fidelity: paper, delta_end: 1.6}
+  midhold-s13: {set: midhold, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 13, set_opts: ["run.damping_velocity=midpoint", "water.drag_interval=8"], fidelity: paper, delta_end: 1.6}
+  midhold-s14: {set: midhold, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 14, set_opts: ["run.damping_velocity=midpoint", "water.drag_interval=8"], fidelity: paper, delta_end: 1.6}
+  midhold-s15: {set: midhold, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 15, set_opts: ["run.damping_velocity=midpoint", "water.drag_interval=8"], fidelity: paper, delta_end: 1.6}
+  midhold-s16: {set: midhold, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 16, set_opts: ["run.damping_velocity=midpoint", "water.drag_interval=8"], fidelity: paper, delta_end: 1.6}
+  midhold-s17: {set: midhold, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 17, set_opts: ["run.damping_velocity=midpoint", "water.drag_interval=8"], fidelity: paper, delta_end: 1.6}
+  midhold-s18: {set: midhold, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 18, set_opts: ["run.damping_velocity=midpoint", "water.drag_interval=8"], fidelity: paper, delta_end: 1.6}
+  midhold-s19: {set: midhold, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 19, set_opts: ["run.damping_velocity=midpoint", "water.drag_interval=8"], fidelity: paper, delta_end: 1.6}
+  midhold-s20: {set: midhold, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 20, set_opts: ["run.damping_velocity=midpoint", "water.drag_interval=8"], fidelity: paper, delta_end: 1.6}
+  midhold-s21: {set: midhold, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 21, set_opts: ["run.damping_velocity=midpoint", "water.drag_interval=8"], fidelity: paper, delta_end: 1.6}
+  midhold-s22: {set: midhold, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 22, set_opts: ["run.damping_velocity=midpoint", "water.drag_interval=8"], fidelity: paper, delta_end: 1.6}
+  midhold-s23: {set: midhold, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 23, set_opts: ["run.damping_velocity=midpoint", "water.drag_interval=8"], fidelity: paper, delta_end: 1.6}
+  midhold-s24: {set: midhold, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 24, set_opts: ["run.damping_velocity=midpoint", "water.drag_interval=8"], fidelity: paper, delta_end: 1.6}
+  midhold-s25: {set: midhold, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 25, set_opts: ["run.damping_velocity=midpoint", "water.drag_interval=8"], fidelity: paper, delta_end: 1.6}
+  midhold-s26: {set: midhold, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 26, set_opts: ["run.damping_velocity=midpoint", "water.drag_interval=8"], fidelity: paper, delta_end: 1.6}
+  midhold-s27: {set: midhold, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 27, set_opts: ["run.damping_velocity=midpoint", "water.drag_interval=8"], fidelity: paper, delta_end: 1.6}
+  midhold-s28: {set: midhold, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 28, set_opts: ["run.damping_velocity=midpoint", "water.drag_interval=8"], fidelity: paper, delta_end: 1.6}
+  midhold-s29: {set: midhold, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 29, set_opts: ["run.damping_velocity=midpoint", "water.drag_interval=8"], fidelity: paper, delta_end: 1.6}
+  midhold-s30: {set: midhold, scale: lab, case: cases/mini/case.toml, lambda: 1, seed: 30, set_opts: ["run.damping_velocity=midpoint", "water.drag_interval=8"], fidelity: paper, delta_end: 1.6}

@@ -13,9 +13,11 @@ name: paper
 # ratio one, rigid floe capped at 2 m.
 fidelities:
   paper: []
-  # dt = auto (0.8 x the stable-step estimate) instead of the paper's fixed 2e-5 s (lab): about 5x fewer steps;
-  # what validation/lab-S1-periodic-narrow used. Not used by any run below; a run opts in with fidelity: fast.
-  fast: ["run.dt=auto"]
+  # the model's knee of the accuracy-speed chart (run.fidelity = "fast": auto step, mid-step beam damping,
+  # kinematic far field, exact contact torque; lib/scene/fidelity.cpp). Only the kn-* runs below use it: the
+  # knee's confirmation on the paper's S1 scene against ls-S1-s1..s3 (scripts/accuracy-speed --config paper
+  # --reference S1 --knobs S1-knee; validation/accuracy-speed/S1/).
+  fast: ["run.fidelity=fast"]
 threads_by_scale: {lab: 1, full: 8}
 # Chunk budget [s] of one local job (scripts/campaign); a Slurm job's budget follows from its time limit instead.
 chunk_wall_s: 2400
@@ -31,6 +33,11 @@ runs:
   ls-S1-s3: {set: S1, scale: lab, case: cases/lab/S1/case.toml, lambda: 1, seed: 3, set_opts: [], fidelity: paper, delta_end: 10.0}
   ls-S1-s4: {set: S1, scale: lab, case: cases/lab/S1/case.toml, lambda: 1, seed: 4, set_opts: [], fidelity: paper, delta_end: 10.0}
   ls-S1-s5: {set: S1, scale: lab, case: cases/lab/S1/case.toml, lambda: 1, seed: 5, set_opts: [], fidelity: paper, delta_end: 10.0}
+  # The knee on the paper's S1 scene (issue 14): seeds 1-3 of ls-S1 at run.fidelity = "fast", paired with
+  # ls-S1-s1..s3 (the same tessellation and edge); about 1 h of one core each against ~18 h for the paper's step.
+  kn-S1-s1: {set: S1-knee, scale: lab, case: cases/lab/S1/case.toml, lambda: 1, seed: 1, set_opts: [], fidelity: fast, delta_end: 10.0}
+  kn-S1-s2: {set: S1-knee, scale: lab, case: cases/lab/S1/case.toml, lambda: 1, seed: 2, set_opts: [], fidelity: fast, delta_end: 10.0}
+  kn-S1-s3: {set: S1-knee, scale: lab, case: cases/lab/S1/case.toml, lambda: 1, seed: 3, set_opts: [], fidelity: fast, delta_end: 10.0}
   ls-S2-s1: {set: S2, scale: lab, case: cases/lab/S2/case.toml, lambda: 1, seed: 1, set_opts: [], fidelity: paper, delta_end: 10.0}
   ls-S2-s2: {set: S2, scale: lab, case: cases/lab/S2/case.toml, lambda: 1, seed: 2, set_opts: [], fidelity: paper, delta_end: 10.0}
   ls-S2-s3: {set: S2, scale: lab, case: cases/lab/S2/case.toml, lambda: 1, seed: 3, set_opts: [], fidelity: paper, delta_end: 10.0}
