@@ -25,7 +25,7 @@ double parse_positive(const std::string& opt, const std::string& s) {
 }
 
 int run_bench(const std::vector<std::string>& argv) {
-  Args args("bench", argv, {"--calibrate", "--dry-run"}, {"--seconds", "--threads", "--file", "--rubble-state"});
+  Args args("bench", argv, {"--calibrate", "--dry-run", "--force"}, {"--seconds", "--threads", "--file", "--rubble-state"});
   args.expect_positional(0, 0, "");
   if (!args.flag("--calibrate")) throw UsageError("bench: nothing to do (give --calibrate)");
   const double seconds = args.value("--seconds") ? parse_positive("--seconds", *args.value("--seconds")) : 3.0;
@@ -59,7 +59,16 @@ int run_bench(const std::vector<std::string>& argv) {
             << ", contact c = " << c.contact_us << ", kinematic d = " << c.kinematic_us
             << ", mid-step damping e = " << c.midpoint_us << ", per step s = " << c.step_us << "\n";
   for (const auto& w : cal.warnings) std::cerr << "ridgedem bench: warning: " << w << "\n";
+  std::cout << "other processes used " << std::setprecision(2) << 100.0 * cal.others_share
+            << " % of the machine's CPU time meanwhile\n";
   if (args.flag("--dry-run")) return kExitOk;
+  if (cal.loaded() && !args.flag("--force")) {
+    std::cerr << "ridgedem bench: the machine was loaded (other processes used more than "
+              << 100.0 * run::loaded_share() << " % of its CPU time): not written to " << file
+              << " (the coefficients would be a loaded machine's); rerun with the cores free, or store them with "
+                 "--force\n";
+    return kExitOk;
+  }
   io::store_cost_calibration(file, c);
   std::cout << "written to " << file << "\n";
   return kExitOk;
@@ -68,7 +77,7 @@ int run_bench(const std::vector<std::string>& argv) {
 CommandRegistrar reg{Command{
     "bench", "calibrate the per-kind step costs that `info` predicts wall time from",
     "usage: ridgedem bench --calibrate [--seconds S] [--threads N] [--file FILE] [--rubble-state CP.h5]\n"
-    "                      [--dry-run]\n\n"
+    "                      [--dry-run] [--force]\n\n"
     "Times three built-in scenes (cases/calibration/: a kinematic floe, a floating intact floe, a rubble pile)\n"
     "for about S wall seconds each (default 3) with N OpenMP threads (default: all cores; 0 = all cores) and\n"
     "derives the wall µs per step of an intact particle (a), a rubble particle (b), a contact (c) and a\n"
@@ -76,10 +85,12 @@ CommandRegistrar reg{Command{
     "thread count, the date and the commit in FILE (default $XDG_CACHE_HOME/ridgedem/cost.toml, else\n"
     "~/.cache/ridgedem/cost.toml), replacing an entry of the same machine and thread count; `ridgedem info`\n"
     "reads it. Each time is the fastest of many short blocks: the figures are for a machine with the cores\n"
-    "to itself.\n\n"
+    "to itself; a calibration during which other processes used more than 25 % of the machine's CPU time\n"
+    "(Linux /proc/stat; RIDGEDEM_CALIBRATION_MAX_LOAD sets the share) is not stored unless --force.\n\n"
     "  --rubble-state CP.h5  time this checkpoint (e.g. bench/data/rubble-state.h5, a ridge in its second\n"
     "                        phase) instead of the built-in rubble pile: a real keel's contacts cost more\n"
-    "  --dry-run             time and print, write nothing",
+    "  --dry-run             time and print, write nothing\n"
+    "  --force               store the coefficients even if the machine was loaded",
     60, run_bench}};
 
 }  // namespace

@@ -130,8 +130,17 @@ Coefficients coefficients(const std::string& path_arg) {
     }
     stale = "the stored one was of commit " + c->commit + "; ";
   }
-  k.c = run::calibrate_cost(kInProcessSeconds).coefficients;
+  const run::Calibration cal = run::calibrate_cost(kInProcessSeconds);
+  k.c = cal.coefficients;
   k.source = "in-process";
+  if (cal.loaded()) {
+    // A loaded machine's timings would stand for this build until the next commit: used once, not kept.
+    std::ostringstream o;
+    o << stale << "not stored: other processes used " << std::setprecision(2) << 100.0 * cal.others_share
+      << " % of the machine's CPU time meanwhile (`ridgedem bench --calibrate` with the cores free)";
+    k.note = o.str();
+    return k;
+  }
   try {
     io::store_cost_calibration(k.path, k.c);
     k.note = stale + "stored in " + k.path;

@@ -1,6 +1,7 @@
 // ridgedem/io/cost_calibration_file.cpp — TOML round trip of the cost coefficients (see the header).
 #include "io/cost_calibration_file.hpp"
 
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -161,6 +162,25 @@ void store_cost_calibration(const std::string& path, const CostCalibration& c) {
     fs::remove(tmp, ec);
     throw Error("cannot write the cost calibration file " + path);
   }
+}
+
+MachineCpu machine_cpu() {
+  std::ifstream in("/proc/stat");
+  std::string cpu;
+  double f[8] = {0};  // user nice system idle iowait irq softirq steal
+  if (!(in >> cpu) || cpu != "cpu") return {};
+  for (double& x : f)
+    if (!(in >> x)) return {};
+  const double hz = static_cast<double>(::sysconf(_SC_CLK_TCK));
+  if (!(hz > 0)) return {};
+  const double busy = f[0] + f[1] + f[2] + f[5] + f[6] + f[7];
+  return {busy / hz, (busy + f[3] + f[4]) / hz};
+}
+
+double process_cpu_seconds() {
+  rusage u{};
+  if (::getrusage(RUSAGE_SELF, &u) != 0) return 0.0;
+  return u.ru_utime.tv_sec + 1e-6 * u.ru_utime.tv_usec + u.ru_stime.tv_sec + 1e-6 * u.ru_stime.tv_usec;
 }
 
 std::string machine_name() {

@@ -46,4 +46,14 @@ void store_cost_calibration(const std::string& path, const CostCalibration& c);
 /// The host name of this machine (gethostname), "unknown" if none.
 std::string machine_name();
 
+/// CPU time of the whole machine since boot [s]: busy (user, nice, system, irq, softirq, steal) and in all (busy,
+/// idle, iowait), summed over its cores (Linux /proc/stat); {0, 0} where it cannot be read.
+struct MachineCpu {
+  double busy = 0.0, total = 0.0;
+};
+MachineCpu machine_cpu();
+
+/// CPU time of this process so far, all its threads, user + system [s] (getrusage).
+double process_cpu_seconds();
+
 }  // namespace ridgedem::io

@@ -5,12 +5,14 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <ctime>
 #include <limits>
 
 #include "core/build_info.hpp"
 #include "core/error.hpp"
 #include "io/case_reader.hpp"
+#include "io/cost_calibration_file.hpp"
 #include "run/resumed_simulation.hpp"
 #include "scene/scene_builder.hpp"
 
@@ -108,8 +110,23 @@ double clamped(double x, const std::string& what, std::vector<std::string>& warn
 
 }  // namespace
 
+double loaded_share() {
+  static const double share = [] {
+    const char* e = std::getenv("RIDGEDEM_CALIBRATION_MAX_LOAD");
+    if (!e || !*e) return 0.25;
+    char* end = nullptr;
+    const double v = std::strtod(e, &end);
+    if (end == e || *end || !(v >= 0.0 && v <= 1.0))
+      throw InputError("RIDGEDEM_CALIBRATION_MAX_LOAD", e, "must be a number in [0, 1]");
+    return v;
+  }();
+  return share;
+}
+
 Calibration calibrate_cost(double seconds, const std::string& rubble_state) {
   const auto t0 = Clock::now();
+  const io::MachineCpu m0 = io::machine_cpu();
+  const double own0 = io::process_cpu_seconds();
   Calibration cal;
   // The kinematic floe at two sizes: the per-step constant s (thread start-up of every parallel loop, serial
   // sums) and d per kinematic body from the two (the larger has 4x the cells).
@@ -149,6 +166,10 @@ Calibration calibrate_cost(double seconds, const std::string& rubble_state) {
   c.commit = build_info::commit();
   cal.scenes = {k, k4, i, r, m};
   c.seconds = since(t0);
+  const io::MachineCpu m1 = io::machine_cpu();
+  const double own = io::process_cpu_seconds() - own0, total = m1.total - m0.total;
+  cal.others_share = total > 0.0 ? std::max(0.0, (m1.busy - m0.busy - own) / total)
+                                 : std::numeric_limits<double>::quiet_NaN();
   return cal;
 }
 

@@ -29,11 +29,23 @@ struct CalibrationScene {
   double contact_us = 0.0;     ///< wall µs per evaluation of the contact term alone
 };
 
+/// The share of the machine's CPU time used by others above which a calibration counts as a loaded machine's and
+/// is not stored: 0.25 (half a core of another process on this project's 2-core machines already stretches the
+/// fastest blocks: a calibration taken beside two runs and a chart booked 52 µs a contact against 0.39 quiet), or
+/// the environment's RIDGEDEM_CALIBRATION_MAX_LOAD (a number in [0, 1]; 1 stores always: the cli rung, which runs
+/// beside other tests).
+double loaded_share();
+
 struct Calibration {
   io::CostCalibration coefficients;  ///< machine, threads (OpenMP now), date, commit filled in
   std::vector<CalibrationScene> scenes;
   std::vector<std::string> warnings;  ///< e.g. a coefficient clamped at 0
+  /// Share of the machine's CPU time that other processes used while it ran [-] (io::machine_cpu minus this
+  /// process's; NaN where /proc/stat cannot be read). Above kLoadedShare the timings are a loaded machine's.
+  double others_share = 0.0;
+  bool loaded() const { return others_share > loaded_share(); }
 };
+
 
 /// Times the three scenes for about `seconds` wall seconds each (after their warm-up) with the OpenMP threads in
 /// force. `rubble_state`: a checkpoint (e.g. bench/data/rubble-state.h5, a ridge in its second phase) to time

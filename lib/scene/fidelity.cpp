@@ -39,6 +39,11 @@ const std::vector<FidelityPreset>& fidelity_presets() {
             "comes close (lib/MODEL.md 7.5): half the cost of a step on lab/S1's first window "
             "(validation/speed/README.md); 30 paired seeds on an 8 m floe resolve no bias (F_mean +0.3 % [-1.5, "
             "+2.0], D* +2.1 % [-2.3, +6.6]: validation/accuracy-speed/far-field/)"},
+           {"water.drag_interval", std::int64_t{8},
+            "the drag evaluated every 8 steps and held in between (lib/MODEL.md 5): 6-11 % less wall time on lab/S1 "
+            "at delta = 4 m (validation/speed/README.md); on cases/mini, 30 paired seeds against the every-step "
+            "drag of the same settings: F_mean -0.2 % [-1.4, +0.9], D* -2.2 % [-9.6, +5.2], broken beams -0.7 % "
+            "[-3.0, +1.5] (validation/accuracy-speed/README.md)"},
            {"contact.torque", std::string("exact"),
             "the library default: the elastic torque is -dW/dtheta, so contacts conserve energy in rotation too "
             "(contact rung test_energy); the centroid lever is not cheaper per contact (the overlap's moments are "

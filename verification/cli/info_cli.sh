@@ -15,6 +15,7 @@ exe="$1"; src="$2"
 case_file="$src/cases/floating-block/case.toml"
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 export XDG_CACHE_HOME="$tmp/cache"  # the calibration file of this test, not the user's
+export RIDGEDEM_CALIBRATION_MAX_LOAD=1  # store the in-process calibration although other tests run beside this one
 fail=0; n=0
 ok() { n=$((n+1)); }
 bad() { echo "FAIL: $*"; fail=1; }
@@ -78,7 +79,7 @@ grep -q '^dt = "auto"  # \[s\] from run.fidelity = fast (the case gives 0.001); 
   || bad "the resolved run.dt does not say it came from the fidelity: $(grep '^dt = ' "$tmp/info")"
 "$exe" info "$case_file" --json --set run.fidelity=fast > "$tmp/json" 2>&1 && ok || bad "info --json fast"
 if command -v python3 > /dev/null; then
-  python3 -c 'import json,sys; o=json.load(open(sys.argv[1])); c=o["fidelity_changes"]; assert o["fidelity"] == "fast" and [x["key"] for x in c] == ["run.dt", "run.damping_velocity"] and c[0]["was"] == "0.001" and c[0]["was_from"] == "case" and o["fidelity_kept"] == [] and o["dt_origin"].startswith("from run.fidelity = fast")' "$tmp/json" \
+  python3 -c 'import json,sys; o=json.load(open(sys.argv[1])); c=o["fidelity_changes"]; assert o["fidelity"] == "fast" and [x["key"] for x in c] == ["run.dt", "run.damping_velocity", "water.drag_interval"] and c[0]["was"] == "0.001" and c[0]["was_from"] == "case" and o["fidelity_kept"] == [] and o["dt_origin"].startswith("from run.fidelity = fast")' "$tmp/json" \
     && ok || bad "info --json does not report the fidelity: $(cat "$tmp/json")"
 fi
 "$exe" info "$case_file" --set run.fidelity=slow > /dev/null 2> "$tmp/err"; rc=$?

@@ -168,17 +168,22 @@ TEST_CASE("a preset changes exactly its listed keys", "[io][fidelity]") {
   CHECK(fast.values.string("ridging", "far_field") == "kinematic");
   CHECK(fast.values.string("run", "damping_velocity") == "midpoint");
   CHECK(paper.values.string("run", "damping_velocity") == "lagged");
-  REQUIRE(fast.fidelity.changes.size() == 3);  // torque: "exact" is already the schema default
+  CHECK(fast.values.integer("water", "drag_interval") == 8);
+  CHECK(paper.values.integer("water", "drag_interval") == 1);
+  REQUIRE(fast.fidelity.changes.size() == 4);  // torque: "exact" is already the schema default
   CHECK(fast.fidelity.changes[0].path == "run.dt");
   CHECK(fast.fidelity.changes[0].case_gave);
   CHECK(fast.fidelity.changes[1].path == "run.damping_velocity");
   CHECK_FALSE(fast.fidelity.changes[1].case_gave);
   CHECK(fast.fidelity.changes[2].path == "ridging.far_field");
   CHECK_FALSE(fast.fidelity.changes[2].case_gave);
+  CHECK(fast.fidelity.changes[3].path == "water.drag_interval");
+  CHECK_FALSE(fast.fidelity.changes[3].case_gave);
   CHECK(fast.fidelity.summary() ==
         "run.dt = \"auto\" from run.fidelity = fast (the case gives 2e-05)\n"
         "run.damping_velocity = \"midpoint\" from run.fidelity = fast (the default is \"lagged\")\n"
-        "ridging.far_field = \"kinematic\" from run.fidelity = fast (the default is \"lattice\")\n");
+        "ridging.far_field = \"kinematic\" from run.fidelity = fast (the default is \"lattice\")\n"
+        "water.drag_interval = 8 from run.fidelity = fast (the default is 1)\n");
   REQUIRE(paper.fidelity.changes.size() == 1);
   CHECK(paper.fidelity.changes[0].path == "contact.torque");
   CHECK_FALSE(paper.fidelity.changes[0].case_gave);
@@ -190,15 +195,18 @@ TEST_CASE("--set beats the preset; the case file beats paper but not fast", "[io
   {
     const scene::CaseSpec c = io::read_case_text(
         s1, "lab/S1", ".",
-        {"run.fidelity=fast", "run.dt=1e-5", "ridging.far_field=lattice", "run.damping_velocity=lagged"});
+        {"run.fidelity=fast", "run.dt=1e-5", "ridging.far_field=lattice", "run.damping_velocity=lagged",
+         "water.drag_interval=1"});
     CHECK(c.run.dt == std::optional<double>(1e-5));
     CHECK(c.values.string("ridging", "far_field") == "lattice");
     CHECK(c.values.string("run", "damping_velocity") == "lagged");
     CHECK(c.fidelity.changes.empty());
-    CHECK(c.fidelity.kept == std::vector<std::string>{"run.dt", "run.damping_velocity", "ridging.far_field"});
+    CHECK(c.fidelity.kept ==
+          std::vector<std::string>{"run.dt", "run.damping_velocity", "ridging.far_field", "water.drag_interval"});
     CHECK(c.fidelity.summary() ==
           "run.dt: --set wins over run.fidelity = fast\nrun.damping_velocity: --set wins over run.fidelity = fast\n"
-          "ridging.far_field: --set wins over run.fidelity = fast\n");
+          "ridging.far_field: --set wins over run.fidelity = fast\nwater.drag_interval: --set wins over "
+          "run.fidelity = fast\n");
   }
   {
     const scene::CaseSpec c = io::read_case_text(s1, "lab/S1", ".", {"contact.torque=exact"});
@@ -221,6 +229,7 @@ TEST_CASE("--set beats the preset; the case file beats paper but not fast", "[io
   CHECK(f.fidelity.summary() ==
         "run.dt = \"auto\" from run.fidelity = fast (the case gives 0.001)\n"
         "run.damping_velocity = \"midpoint\" from run.fidelity = fast (the default is \"lagged\")\n"
+        "water.drag_interval = 8 from run.fidelity = fast (the default is 1)\n"
         "contact.torque = \"exact\" from run.fidelity = fast (the case gives \"centroid\")\n");
 }
 
@@ -296,6 +305,7 @@ TEST_CASE("results record the fidelity; a resume keeps the first chunk's", "[io]
   CHECK(meta(second.result_path, "fidelity") == "fast");
   CHECK(meta(second.result_path, "fidelity_changes") ==
         "run.damping_velocity = \"midpoint\" from run.fidelity = fast (the default is \"lagged\")\n"
+        "water.drag_interval = 8 from run.fidelity = fast (the default is 1)\n"
         "run.dt: --set wins over run.fidelity = fast\n");
   fs::remove_all(dir);
 }
