@@ -41,7 +41,8 @@ struct Calibration {
   std::vector<CalibrationScene> scenes;
   std::vector<std::string> warnings;  ///< e.g. a coefficient clamped at 0
   /// Share of the machine's CPU time that other processes used while it ran [-] (io::machine_cpu minus this
-  /// process's; NaN where /proc/stat cannot be read, then stored). Above loaded_share() the timings are a loaded machine's.
+  /// process's; NaN where /proc/stat cannot be read, and then stored). Above loaded_share() the timings are a
+  /// loaded machine's.
   double others_share = 0.0;
   bool loaded() const { return others_share > loaded_share(); }
 };
