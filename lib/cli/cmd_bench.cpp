@@ -67,7 +67,7 @@ int run_bench(const std::vector<std::string>& argv) {
               << 100.0 * run::loaded_share() << " % of its CPU time): not written to " << file
               << " (the coefficients would be a loaded machine's); rerun with the cores free, or store them with "
                  "--force\n";
-    return kExitOk;
+    return kExitFailure;  // the store asked for did not happen: a script must not read on as if it had
   }
   io::store_cost_calibration(file, c);
   std::cout << "written to " << file << "\n";
@@ -86,7 +86,7 @@ CommandRegistrar reg{Command{
     "~/.cache/ridgedem/cost.toml), replacing an entry of the same machine and thread count; `ridgedem info`\n"
     "reads it. Each time is the fastest of many short blocks: the figures are for a machine with the cores\n"
     "to itself; a calibration during which other processes used more than 25 % of the machine's CPU time\n"
-    "(Linux /proc/stat; RIDGEDEM_CALIBRATION_MAX_LOAD sets the share) is not stored unless --force.\n\n"
+    "(Linux /proc/stat; RIDGEDEM_CALIBRATION_MAX_LOAD sets the share) is not stored unless --force (exit 1).\n\n"
     "  --rubble-state CP.h5  time this checkpoint (e.g. bench/data/rubble-state.h5, a ridge in its second\n"
     "                        phase) instead of the built-in rubble pile: a real keel's contacts cost more\n"
     "  --dry-run             time and print, write nothing\n"
