@@ -268,7 +268,12 @@ void BeamSet::accumulate(const ForceContext& ctx, ParticleState& s) {
   // One event flag per thread, a cache line apart, or-ed after the loop (for_each_owned has no reduction clause).
   thread_event_.assign(static_cast<std::size_t>(omp_get_max_threads()) * kFlagStride, 0);
   const std::size_t pairs_min = static_cast<std::size_t>(kParallelMin + 1) / 2;
-  for_each_owned(beam_pair_blocks(s, ctx.owners), static_cast<std::size_t>(npairs), pairs_min, [&](std::size_t mm) {
+  // The blocks weighted by live beams (beam_pair_blocks) are where the cuts start when the owners change; from
+  // there they follow measured time (core/adaptive_split.hpp: a live beam near failure or in the rubble's
+  // lines costs more than one of the flat sheet's). Scheduling only.
+  const ThreadBlocks& weighted = *beam_pair_blocks(s, ctx.owners);
+  for_each_adaptive(weighted, owners_seen_, 1, pair_split_, static_cast<std::size_t>(npairs), pairs_min,
+                    [&](std::size_t mm) {
     const std::int64_t m = static_cast<std::int64_t>(mm);
     const std::int64_t b0 = 2 * m, b1 = std::min(b0 + 1, n - 1);
     flag_[b0] = 0;
@@ -398,8 +403,11 @@ void BeamSet::add_damping_product(const ForceContext& ctx, const std::vector<Vec
   };
   const std::int64_t npairs = (n + 1) / 2;
   const std::size_t pairs_min = static_cast<std::size_t>(kParallelMin + 1) / 2;
-  // The thread blocks of the last accumulate() (not re-balanced here: scheduling only).
-  const ThreadBlocks* blocks = pair_blocks_.threads() == omp_get_max_threads() ? &pair_blocks_ : nullptr;
+  // The cuts of the last accumulate() (not moved here: scheduling only).
+  const ThreadBlocks* blocks = pair_split_.runs().threads() == omp_get_max_threads() &&
+                                       pair_split_.runs().size() == static_cast<std::size_t>(npairs)
+                                   ? &pair_split_.runs()
+                                   : (pair_blocks_.threads() == omp_get_max_threads() ? &pair_blocks_ : nullptr);
   for_each_owned(blocks, static_cast<std::size_t>(npairs), pairs_min, [&](std::size_t mm) {
     const std::int64_t b0 = 2 * static_cast<std::int64_t>(mm), b1 = std::min(b0 + 1, n - 1);
     if (dlive_[b0]) product(b0);

@@ -18,6 +18,7 @@
 #include "bonds/beam_damping.hpp"
 #include "bonds/failure_criterion.hpp"
 #include "bonds/softening_law.hpp"
+#include "core/adaptive_split.hpp"
 #include "core/force_term.hpp"
 
 namespace ridgedem::bonds {
@@ -173,6 +174,7 @@ class BeamSet final : public ForceTerm {
   std::uint64_t owners_seen_ = 0;
   std::int64_t calls_since_balance_ = 0;
   ThreadBlocks pair_blocks_;
+  AdaptiveSplit pair_split_;  ///< the beam pairs' cuts, from pair_blocks_ by measured time (scheduling only)
   static constexpr std::size_t kFlagStride = 64;  ///< bytes between two threads' event flags
   std::vector<std::uint8_t> thread_event_;
   const ThreadBlocks* beam_pair_blocks(const ParticleState& s, const ParticleOwners* owners);

@@ -56,6 +56,33 @@ Grid small_body_grid(const std::vector<std::int32_t>& small, const std::vector<g
   return g;
 }
 
+/// The keys of all `parts` in ascending order, into `out` (the same as concatenating and std::sort, as the keys are
+/// unique): a counting sort by the first body (n bodies), then each body's few second bodies sorted in place. The
+/// pair lists of a rubble pile run to 1e5 keys, which std::sort took 1.8 ms a rebuild for on the lab S1 scene.
+void sort_keys(const std::vector<std::vector<std::uint64_t>>& parts, std::size_t n, std::vector<std::int32_t>& start,
+               std::vector<std::uint64_t>& out) {
+  start.assign(n + 1, 0);
+  std::size_t total = 0;
+  for (const auto& part : parts) {
+    total += part.size();
+    for (const std::uint64_t k : part) ++start[static_cast<std::size_t>(key_first(k)) + 1];
+  }
+  for (std::size_t i = 0; i < n; ++i) start[i + 1] += start[i];
+  out.resize(total);
+  for (const auto& part : parts)
+    for (const std::uint64_t k : part) {
+      std::int32_t& slot = start[static_cast<std::size_t>(key_first(k))];
+      out[static_cast<std::size_t>(slot++)] = k;
+    }
+  // start[i] now is the end of body i's run, i.e. the beginning of body i + 1's
+  std::int32_t b = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::int32_t e = start[i];
+    if (e - b > 1) std::sort(out.begin() + b, out.begin() + e);
+    b = e;
+  }
+}
+
 template <class Visit>
 void fill_cells(std::size_t ncells, const std::vector<std::int32_t>& bodies, const Visit& visit,
                 std::vector<std::int32_t>& start, std::vector<std::int32_t>& items) {
@@ -231,9 +258,7 @@ void BroadPhase::rebuild(const ParticleState& s, const geometry::PosedShapes& sh
     }
   }
 
-  pairs_.clear();
-  for (const auto& t : thread_pairs_) pairs_.insert(pairs_.end(), t.begin(), t.end());
-  std::sort(pairs_.begin(), pairs_.end());
+  sort_keys(thread_pairs_, static_cast<std::size_t>(n), first_start_, pairs_);
   // Exclusions, serially (the predicate need not be thread-safe).
   if (exclude_ || !excluded_.empty()) {
     pairs_.erase(std::remove_if(pairs_.begin(), pairs_.end(),

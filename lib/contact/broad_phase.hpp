@@ -92,7 +92,7 @@ class BroadPhase {
   std::vector<double> radius_;
   // Scratch (capacity reused across rebuilds):
   std::vector<geometry::Aabb> box_;
-  std::vector<std::int32_t> small_, large_, cell_start_, cell_items_;
+  std::vector<std::int32_t> small_, large_, cell_start_, cell_items_, first_start_;
   std::vector<double> extent_, median_scratch_;
   std::vector<std::vector<std::uint64_t>> thread_pairs_;
 };

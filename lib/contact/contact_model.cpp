@@ -50,25 +50,53 @@ void ContactModel::rebuild_gather(std::size_t n) {
   }
 }
 
+void ContactModel::rebuild_schedules(const ParticleState& s, const ParticleOwners* owners) {
+  const auto& recs = history_.records();
+  const int threads = omp_get_max_threads();
+  pair_blocks_.balance(recs.size(), threads, 1, [&](std::size_t k) {
+    return shapes_.aabb[key_first(recs[k].key)].overlaps(shapes_.aabb[key_second(recs[k].key)]) ? 1.0 : 0.1;
+  });
+  // The gather's cuts: the integrator's lists (when they fit) weighted by the particle's pair count.
+  const std::size_t n = s.size();
+  gather_owners_seen_ = owners ? owners->generation() : ~std::uint64_t{0};
+  if (owners && owners->fits(n, threads)) {
+    const auto weight = [&](const std::vector<std::int32_t>& ids) {
+      return [&](std::size_t k) {
+        const std::size_t p = static_cast<std::size_t>(ids[k]);
+        return 1.0 + static_cast<double>(gather_start_[p + 1] - gather_start_[p]);
+      };
+    };
+    ThreadBlocks fr, ot;
+    fr.balance(owners->free_ids().size(), threads, 2, weight(owners->free_ids()));
+    ot.balance(owners->other_ids().size(), threads, 2, weight(owners->other_ids()));
+    gather_owners_.assign(s.motion, fr, ot);
+  } else {
+    gather_owners_ = ParticleOwners{};  // for_each_owned then splits the ids evenly
+  }
+  // The prescribed ends of the candidate pairs, each once.
+  prescribed_in_pairs_.clear();
+  for (std::size_t p = 0; p < n; ++p)
+    if (!s.is_free(p) && gather_start_[p + 1] > gather_start_[p])
+      prescribed_in_pairs_.push_back(static_cast<std::int32_t>(p));
+}
+
 void ContactModel::accumulate(const ForceContext& ctx, ParticleState& s) {
   const std::size_t n = s.size();
   auto& recs = history_.records();
   if (broad_.update(s, shapes_, ctx.owners) || gather_start_.size() != n + 1) {
     history_.merge(broad_.pairs());
     rebuild_gather(n);
-    pair_blocks_.balance(recs.size(), omp_get_max_threads(), 1, [&](std::size_t k) {
-      return shapes_.aabb[key_first(recs[k].key)].overlaps(shapes_.aabb[key_second(recs[k].key)]) ? 1.0 : 0.1;
-    });
+    rebuild_schedules(s, ctx.owners);
+  } else if ((ctx.owners ? ctx.owners->generation() : ~std::uint64_t{0}) != gather_owners_seen_) {
+    rebuild_schedules(s, ctx.owners);  // motions or the team changed (a release): new lists, new prescribed set
   }
   results_.resize(recs.size());
   // The narrow phase and the separation gap read world shapes: a fixed or kinematic end's may lag its pose
-  // (geometry/prescribed_poses.hpp). Placed here, serially (a prescribed body can be in several pairs), for every
-  // candidate pair: the far-field cells in none of them are never placed.
-  for (const ContactRecord& rec : recs) {
-    const std::size_t i = static_cast<std::size_t>(key_first(rec.key)), j = static_cast<std::size_t>(key_second(rec.key));
-    shapes_.make_current(s, i);  // nothing for a free body or a current shape
-    shapes_.make_current(s, j);
-  }
+  // (geometry/prescribed_poses.hpp). Placed here for every prescribed body in a candidate pair (each once, so in
+  // parallel): the far-field cells in none of them are never placed.
+  for_each_owned(static_cast<const ThreadBlocks*>(nullptr), prescribed_in_pairs_.size(), 256, [&](std::size_t k) {
+    shapes_.make_current(s, static_cast<std::size_t>(prescribed_in_pairs_[k]));  // nothing for a current shape
+  });
   active_.resize(recs.size());
   // The bodies' travel bounds; restarted from zero (first step, body count or shape changed): old certificates
   // are void.
@@ -142,9 +170,9 @@ void ContactModel::accumulate(const ForceContext& ctx, ParticleState& s) {
   narrow_tests_ = tests;
   skipped_ = skipped;
 
-  // The gather by the integrator's particle owners (core/particle_owners.hpp): each particle's force lines stay with
-  // the thread that owns them in the other loops of the step.
-  for_each_owned(ctx.owners, n, 256, [&](std::size_t p) {
+  // The gather by the integrator's particle lists, cut by pair count (gather_owners_, contact_model.hpp): each
+  // particle's force lines stay with the thread that owns them in the other loops of the step, but near the cuts.
+  for_each_owned(&gather_owners_, n, 256, [&](std::size_t p) {
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
     for (std::int32_t e = gather_start_[p]; e < gather_start_[p + 1]; ++e) {
       const std::int32_t item = gather_item_[e];
@@ -201,7 +229,7 @@ void ContactModel::restore_history(const std::vector<std::uint8_t>& blob) {
   w_friction_ = totals[2];
   broad_.invalidate();    // rebuilt from x^n at the next accumulate(), then merged with the restored records
   travel_.reset();        // the restored records have no apart certificates; the travels restart
-  gather_start_.clear();  // and the gather lists rebuilt
+  gather_start_.clear();  // and the gather lists (and the schedules with them) rebuilt
 }
 
 double ContactModel::stored() const {

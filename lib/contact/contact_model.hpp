@@ -24,6 +24,7 @@
 #include "contact/force_law.hpp"
 #include "contact/pair_force.hpp"
 #include "core/force_term.hpp"
+#include "core/particle_owners.hpp"
 #include "geometry/posed_shapes.hpp"
 
 namespace ridgedem::contact {
@@ -75,6 +76,7 @@ class ContactModel final : public ForceTerm {
 
  private:
   void rebuild_gather(std::size_t n_particles);
+  void rebuild_schedules(const ParticleState& s, const ParticleOwners* owners);
 
   geometry::PosedShapes& shapes_;  ///< non-const: the narrow phase places lagging prescribed shapes
   ContactParams params_;
@@ -93,6 +95,15 @@ class ContactModel final : public ForceTerm {
   // record's lines stay with one thread from step to step (core/thread_blocks.hpp; a dynamic schedule moved them
   // between the cores every step). Scheduling only.
   ThreadBlocks pair_blocks_;
+  // The gather's own split of the integrator's particle lists (core/particle_owners.hpp): the same lists and
+  // order, the cuts weighted by each particle's pair count (1 + its gather items) at each rebuild, since the thread
+  // that owns the rubble owns most of the pairs (an even split of the particles left one thread idle for 90 % of
+  // the gather on the lab S1 scene in its second phase). Scheduling only.
+  ParticleOwners gather_owners_;
+  std::uint64_t gather_owners_seen_ = ~std::uint64_t{0};  ///< generation of the integrator's owners they follow
+  // The prescribed bodies in some candidate pair (ascending ids; rebuilt with the pairs and when motions change):
+  // the ones whose lagging world shapes are placed each step (geometry/prescribed_poses.hpp).
+  std::vector<std::int32_t> prescribed_in_pairs_;
   static constexpr std::size_t kCountStride = 8;  ///< 64 bytes between two threads' counters (tests, skipped)
   std::vector<std::size_t> thread_tests_;
   double w_viscous_ = 0.0, w_plastic_ = 0.0, w_friction_ = 0.0;

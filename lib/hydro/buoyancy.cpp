@@ -73,9 +73,10 @@ Buoyancy::Load Buoyancy::load(std::size_t i) const {
 void Buoyancy::accumulate(const ForceContext& ctx, ParticleState& state) {
   const std::size_t n = state.size();
   prepare();  // before the parallel loop
-  // The integrator's particle owners, not a dynamic schedule: each particle stays with one thread in every loop
-  // of the step (core/particle_owners.hpp).
-  for_each_owned(ctx.owners, n, kParallelMin, [&](std::size_t i) {
+  // The integrator's particle lists, not a dynamic schedule: each particle stays with one thread in every loop
+  // of the step (core/particle_owners.hpp) but near the cuts, which follow measured time (core/adaptive_split.hpp:
+  // a cell the waterline cuts costs a clip, a submerged one a closed form).
+  for_each_adaptive(ctx.owners, split_, n, kParallelMin, [&](std::size_t i) {
     if (!state.is_free(i)) return;
     const Load L = load(state, i);
     if (!L.wet) return;

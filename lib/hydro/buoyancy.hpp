@@ -5,6 +5,7 @@
 #pragma once
 #include <vector>
 
+#include "core/adaptive_split.hpp"
 #include "core/force_term.hpp"
 #include "geometry/posed_shapes.hpp"
 #include "hydro/submerged_part.hpp"
@@ -46,6 +47,7 @@ class Buoyancy final : public ForceTerm {
   const WaterParams& water() const { return water_; }
 
  private:
+  AdaptiveSplit split_;  ///< the free particles' cuts (scheduling only)
   const geometry::PosedShapes* shapes_;
   const ParticleState* state_;
   WaterParams water_;

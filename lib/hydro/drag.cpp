@@ -85,8 +85,10 @@ void Drag::accumulate(const ForceContext& ctx, ParticleState& state) {
   // the last evaluation, booked against its displacement as any drag force (the trapezoid of two equal forces).
   const bool evaluate = !book || resized || water_.drag_interval <= 1 || ctx.step % water_.drag_interval == 0;
 
-  // The integrator's particle owners, not a dynamic schedule (core/particle_owners.hpp).
-  for_each_owned(ctx.owners, n, kParallelMin, [&](std::size_t i) {
+  // The integrator's particle lists, not a dynamic schedule (core/particle_owners.hpp); on the evaluating steps the
+  // free particles cut by measured time (core/adaptive_split.hpp: the rubble's faces are all wet, an intact cell's
+  // bottom only), on the held steps (the same small work for every particle) by the owners.
+  const auto body = [&](std::size_t i) {
     Vec3 f_new = Vec3::Zero(), t_new = Vec3::Zero();
     if (!evaluate) {
       if (state.is_free(i)) {
@@ -148,7 +150,9 @@ void Drag::accumulate(const ForceContext& ctx, ParticleState& state) {
     history_.torque[i] = t_new;
     state.force[i] += f_new;
     state.torque[i] += t_new;
-  });
+  };
+  if (evaluate) for_each_adaptive(ctx.owners, split_, n, kParallelMin, body);
+  else for_each_owned(ctx.owners, n, kParallelMin, body);
   double sum = 0.0;
   for (std::size_t i = 0; i < n; ++i) sum += power_[i];  // fixed order: deterministic
   history_.dissipated += sum;

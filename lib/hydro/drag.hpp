@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/adaptive_split.hpp"
 #include "core/force_term.hpp"
 #include "geometry/posed_shapes.hpp"
 #include "hydro/water.hpp"
@@ -36,6 +37,7 @@ class Drag final : public ForceTerm {
   void restore_history(const std::vector<std::uint8_t>& blob) override;
 
  private:
+  AdaptiveSplit split_;  ///< the free particles' cuts (scheduling only)
   const geometry::PosedShapes* shapes_;
   WaterParams water_;
   const std::vector<std::uint32_t>* exposed_;

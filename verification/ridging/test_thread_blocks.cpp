@@ -20,6 +20,13 @@
 //  4. The owners only schedule: a free cell fixed by hand between steps (no release, so the owners still list it
 //     as free) stays where it is on the next steps, bit for bit, on 2 threads. Reference: a fixed body does not move
 //     (MODEL.md §6.1). An update that trusted the owners' lists would integrate it as free.
+//  5. AdaptiveSplit (core/adaptive_split.hpp; drag, buoyancy and the beams' loop) moves its cuts to equal time: fed
+//     the times of a list of 1000 items whose last 300 cost 5 times the others, its cuts reach the cuts of equal
+//     cost (2 threads: item 780; 3: 707 and 853) to within 4 items (two aligned positions) after 12 windows of
+//     kCalls calls, never move by more than an eighth of the list in one window, stay multiples of the alignment and
+//     cover the list in order; with equal costs they stay where they are. Reference: the cuts computed from the cost
+//     profile by hand. A move of the wrong sign, a missing limit or a cut from the wrong run fails one of these.
+//     That results do not depend on the cuts is claim 2 (its scene runs those loops on 2 threads, cuts moving).
 #include <catch2/catch.hpp>
 #include <omp.h>
 
@@ -27,6 +34,7 @@
 #include <cmath>
 #include <map>
 
+#include "core/adaptive_split.hpp"
 #include "geometry/floe_tessellation.hpp"
 #include "ridging_fixture.hpp"
 
@@ -134,6 +142,48 @@ TEST_CASE("owners and weighted runs cover the items in order, start at even posi
           CHECK(std::abs(wt - total / T) <= 2.0 + 1e-9 * total);
         }
     }
+}
+
+TEST_CASE("adaptive cuts reach equal time, within the move limit and the alignment", "[ridging][threads]") {
+  const std::size_t m = 1000;
+  const auto cost = [](std::size_t i) { return i < 700 ? 1.0 : 5.0; };
+  for (const int T : {2, 3}) {
+    for (const bool uneven : {true, false}) {
+      INFO("T = " << T << (uneven ? ", last 300 items 5x" : ", equal costs"));
+      ThreadBlocks even;
+      even.even(m, T, 2);
+      AdaptiveSplit split;
+      split.follow(even, 1, 2);
+      std::vector<std::size_t> prev = split.runs().bounds();
+      for (int w = 0; w < 12; ++w) {
+        for (int c = 0; c < AdaptiveSplit::kCalls; ++c) {
+          for (int t = 0; t < T; ++t) {
+            double sec = 0.0;
+            for (std::size_t i = split.runs().begin(t); i < split.runs().end(t); ++i) sec += uneven ? cost(i) : 1.0;
+            split.seconds(t) += 1e-6 * sec;
+          }
+          split.adapt();
+        }
+        const auto& b = split.runs().bounds();
+        REQUIRE(b.size() == static_cast<std::size_t>(T) + 1);
+        CHECK(b.front() == 0);
+        CHECK(b.back() == m);
+        for (int t = 1; t <= T; ++t) {
+          CHECK(b[t - 1] <= b[t]);
+          CHECK(b[t] % 2 == 0);
+          CHECK(std::abs(static_cast<double>(b[t]) - static_cast<double>(prev[t])) <= m / 8.0 + 2.0);
+        }
+        prev = b;
+      }
+      // Equal cost: total 700 + 5 * 300 = 2200; T = 2: 1100 at 700 + 400 / 5 = 780; T = 3: 733.3 at
+      // 700 + 33.3 / 5 = 706.7, 1466.7 at 700 + 766.7 / 5 = 853.3. (A cut whose run straddles the change of cost
+      // converges slowest: the estimate spreads a run's time evenly over its items.)
+      const std::vector<double> want =
+          !uneven ? std::vector<double>{even.begin(1) * 1.0, T == 3 ? even.begin(2) * 1.0 : 0.0}
+                  : (T == 2 ? std::vector<double>{780.0} : std::vector<double>{706.7, 853.3});
+      for (int t = 1; t < T; ++t) CHECK(std::abs(static_cast<double>(split.runs().begin(t)) - want[t - 1]) <= 4.0);
+    }
+  }
 }
 
 TEST_CASE("a ridging run gives the same bits for any owners and thread count", "[ridging][threads]") {
