@@ -60,9 +60,9 @@ void ContactModel::rebuild_schedules(const ParticleState& s, const ParticleOwner
   const std::size_t n = s.size();
   gather_owners_seen_ = owners ? owners->generation() : ~std::uint64_t{0};
   if (owners && owners->fits(n, threads)) {
-    const auto weight = [&](const std::vector<std::int32_t>& ids) {
-      return [&](std::size_t k) {
-        const std::size_t p = static_cast<std::size_t>(ids[k]);
+    const auto weight = [this](const std::vector<std::int32_t>& ids) {
+      return [this, list = &ids](std::size_t k) {  // the owners' list, by address (it outlives the balance)
+        const std::size_t p = static_cast<std::size_t>((*list)[k]);
         return 1.0 + static_cast<double>(gather_start_[p + 1] - gather_start_[p]);
       };
     };
