@@ -66,10 +66,9 @@ void ContactModel::rebuild_schedules(const ParticleState& s, const ParticleOwner
         return 1.0 + static_cast<double>(gather_start_[p + 1] - gather_start_[p]);
       };
     };
-    ThreadBlocks fr, ot;
-    fr.balance(owners->free_ids().size(), threads, 2, weight(owners->free_ids()));
-    ot.balance(owners->other_ids().size(), threads, 2, weight(owners->other_ids()));
-    gather_owners_.assign(s.motion, fr, ot);
+    gather_free_runs_.balance(owners->free_ids().size(), threads, 2, weight(owners->free_ids()));
+    gather_other_runs_.balance(owners->other_ids().size(), threads, 2, weight(owners->other_ids()));
+    gather_owners_.assign(s.motion, gather_free_runs_, gather_other_runs_);
   } else {
     gather_owners_ = ParticleOwners{};  // for_each_owned then splits the ids evenly
   }

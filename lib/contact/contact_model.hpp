@@ -100,6 +100,7 @@ class ContactModel final : public ForceTerm {
   // that owns the rubble owns most of the pairs (an even split of the particles left one thread idle for 90 % of
   // the gather on the lab S1 scene in its second phase). Scheduling only.
   ParticleOwners gather_owners_;
+  ThreadBlocks gather_free_runs_, gather_other_runs_;  ///< scratch of rebuild_schedules (capacity kept)
   std::uint64_t gather_owners_seen_ = ~std::uint64_t{0};  ///< generation of the integrator's owners they follow
   // The prescribed bodies in some candidate pair (ascending ids; rebuilt with the pairs and when motions change):
   // the ones whose lagging world shapes are placed each step (geometry/prescribed_poses.hpp).

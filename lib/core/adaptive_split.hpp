@@ -38,6 +38,8 @@ class AdaptiveSplit {
     align_ = std::max<std::size_t>(align, 1);
     runs_ = initial;
     seconds_.assign(static_cast<std::size_t>(std::max(initial.threads(), 1)) * kStride, 0.0);
+    cost_.assign(static_cast<std::size_t>(std::max(initial.threads(), 1)), 0.0);
+    next_.reserve(initial.bounds().size());
     calls_ = 0;
   }
   const ThreadBlocks& runs() const { return runs_; }
@@ -51,33 +53,33 @@ class AdaptiveSplit {
     const int nt = runs_.threads();
     const std::size_t m = runs_.size();
     if (nt < 2 || m == 0) return;
-    // Cumulative cost at each cut, each run's cost spread evenly over its items.
-    std::vector<double> cost(static_cast<std::size_t>(nt));
+    // Cumulative cost at each cut, each run's cost spread evenly over its items. Into scratch sized by follow(): no
+    // allocation in the step loop.
     double total = 0.0;
     for (int t = 0; t < nt; ++t) {
-      cost[t] = std::max(seconds(t), 0.0);
-      total += cost[t];
+      cost_[t] = std::max(seconds(t), 0.0);
+      total += cost_[t];
       seconds(t) = 0.0;
     }
     if (!(total > 0.0) || !std::isfinite(total)) return;
-    std::vector<std::size_t> bounds = runs_.bounds();
-    std::vector<std::size_t> next = bounds;
+    const std::vector<std::size_t>& bounds = runs_.bounds();
+    next_.assign(bounds.begin(), bounds.end());
     int run = 0;
     double before = 0.0;  // cost of the runs before `run`
     for (int t = 1; t < nt; ++t) {
       const double target = total * t / nt;
-      while (run < nt - 1 && before + cost[run] < target) before += cost[run++];
+      while (run < nt - 1 && before + cost_[run] < target) before += cost_[run++];
       const std::size_t b0 = bounds[run], b1 = bounds[run + 1];
-      const double frac = cost[run] > 0.0 ? (target - before) / cost[run] : 0.5;
+      const double frac = cost_[run] > 0.0 ? (target - before) / cost_[run] : 0.5;
       const double ideal = static_cast<double>(b0) + std::clamp(frac, 0.0, 1.0) * static_cast<double>(b1 - b0);
       const double limit = static_cast<double>(m) / 8.0;
       const double step = std::clamp(kRelax * (ideal - static_cast<double>(bounds[t])), -limit, limit);
       std::size_t c = static_cast<std::size_t>(std::llround(static_cast<double>(bounds[t]) + step));
       c = std::min(m, (c + align_ - 1) / align_ * align_);  // as the initial runs (owners: even, the update's pairs)
-      next[t] = std::max(c, next[t - 1]);
+      next_[t] = std::max(c, next_[t - 1]);
     }
-    next[static_cast<std::size_t>(nt)] = m;
-    runs_.assign(std::move(next));
+    next_[static_cast<std::size_t>(nt)] = m;
+    runs_.swap_bounds(next_);  // next_ keeps the old buffer for the next window
   }
 
  private:
@@ -86,6 +88,8 @@ class AdaptiveSplit {
   std::size_t align_ = 2;
   ThreadBlocks runs_;
   std::vector<double> seconds_;
+  std::vector<double> cost_;       ///< scratch of adapt(): each run's summed time
+  std::vector<std::size_t> next_;  ///< scratch of adapt(): the new bounds
   int calls_ = 0;
 };
 

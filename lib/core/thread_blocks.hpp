@@ -53,6 +53,8 @@ class ThreadBlocks {
 
   /// Given bounds (threads + 1 non-decreasing entries from 0 to the item count).
   void assign(std::vector<std::size_t> bounds) { bounds_ = std::move(bounds); }
+  /// Given bounds as assign(), exchanging buffers with `bounds` (which gets the old ones): no allocation.
+  void swap_bounds(std::vector<std::size_t>& bounds) { bounds_.swap(bounds); }
 
   int threads() const { return bounds_.empty() ? 0 : static_cast<int>(bounds_.size()) - 1; }
   std::size_t size() const { return bounds_.empty() ? 0 : bounds_.back(); }

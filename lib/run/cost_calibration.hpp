@@ -47,7 +47,6 @@ struct Calibration {
   bool loaded() const { return others_share > loaded_share(); }
 };
 
-
 /// Times the three scenes for about `seconds` wall seconds each (after their warm-up) with the OpenMP threads in
 /// force. `rubble_state`: a checkpoint (e.g. bench/data/rubble-state.h5, a ridge in its second phase) to time
 /// instead of the built-in rubble scene, resumed through run::resume_checkpoint: its rubble and contacts are a
